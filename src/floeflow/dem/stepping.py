@@ -16,7 +16,6 @@ from floeflow.dem.kernels.integrator import (
     ERR_WALL_OVERLAP,
     advance_kernel,
 )
-from floeflow.dem.kernels.owner import advance_owner_kernel
 from floeflow.dem.model import FloeModel
 from floeflow.dem.stability import check_time_step
 from floeflow.dem.state import FloeState
@@ -27,6 +26,11 @@ FloatArray = NDArray[np.float64]
 _EMPTY_F = np.zeros(0)
 _EMPTY_F2 = np.zeros((0, 4))
 _EMPTY_I = np.zeros(0, dtype=np.int64)
+_NO_HULL = (
+    _EMPTY_F, _EMPTY_F2, _EMPTY_I, _EMPTY_F2, _EMPTY_F, _EMPTY_F, _EMPTY_I, _EMPTY_I, _EMPTY_I,
+    _EMPTY_I,
+)  # fmt: skip
+"""The hull arrays of `advance_kernel` for a model without a hull."""
 _ERROR_TEXT = {
     ERR_NAN: "a position or velocity became NaN or infinite",
     ERR_FLOE_OVERLAP: "two floes overlap by more than half the smaller radius",
@@ -99,19 +103,13 @@ def default_skin_m(model: FloeModel) -> float:
     return 0.2 * float(np.mean(model.radius_m))
 
 
-def _pair_csr(
-    state: FloeState, directed: bool = False
-) -> tuple[NDArray[np.int64], NDArray[np.int64], FloatArray]:
-    """CSR (offsets by i, j, spring) of the state's contact pairs; ``directed`` lists (j, i, -s)
-    too."""
+def _pair_csr(state: FloeState) -> tuple[NDArray[np.int64], NDArray[np.int64], FloatArray]:
+    """CSR (offsets by i, j, spring) of the state's contact pairs (i < j)."""
     pairs = state.contact_pairs
     n = state.n_floes
     if pairs.shape[0] == 0:
         return np.zeros(n + 1, dtype=np.int64), _EMPTY_I, np.zeros((0, 2))
     spring_in = state.contact_spring_m
-    if directed:
-        pairs = np.concatenate([pairs, pairs[:, ::-1]])
-        spring_in = np.concatenate([spring_in, -spring_in])
     order = np.lexsort((pairs[:, 1], pairs[:, 0]))
     pairs = pairs[order]
     spring = np.ascontiguousarray(spring_in[order])
@@ -222,13 +220,27 @@ def advance(
     hull_spring = state.hull_spring_m.copy()
     hull_impulse = np.zeros((n, 2))
     hull_point = np.zeros((n, 3))
-    owner = threads > 1
-    old_offsets, old_j, old_spring = _pair_csr(state, directed=owner)
+    old_offsets, old_j, old_spring = _pair_csr(state)
     out = np.zeros(9)
     inv_m = 1.0 / (model.mass_kg + model.added_mass_kg)
     inv_i = 1.0 / model.yaw_inertia_kg_m2
-    kernel = advance_owner_kernel if owner else advance_kernel
-    pair_i, pair_j, spring, touch = kernel(
+    hull_arrays = (
+        (
+            hull.levels_m,
+            hull.edges,
+            hull.level_offsets,
+            hull.bbox,
+            hull.bin_x0,
+            hull.bin_dx,
+            hull.bin_count,
+            hull.bin_offsets,
+            hull.bin_start,
+            hull.bin_edges,
+        )
+        if hull is not None
+        else _NO_HULL
+    )
+    pair_i, pair_j, spring, touch = advance_kernel(
         pos,
         yaw,
         vel,
@@ -249,16 +261,7 @@ def advance(
         flags,
         walls,
         wall_spring,
-        hull.levels_m if hull is not None else _EMPTY_F,
-        hull.edges if hull is not None else _EMPTY_F2,
-        hull.level_offsets if hull is not None else _EMPTY_I,
-        hull.bbox if hull is not None else _EMPTY_F2,
-        hull.bin_x0 if hull is not None else _EMPTY_F,
-        hull.bin_dx if hull is not None else _EMPTY_F,
-        hull.bin_count if hull is not None else _EMPTY_I,
-        hull.bin_offsets if hull is not None else _EMPTY_I,
-        hull.bin_start if hull is not None else _EMPTY_I,
-        hull.bin_edges if hull is not None else _EMPTY_I,
+        hull_arrays,
         hull_spring,
         hull_impulse,
         hull_point,

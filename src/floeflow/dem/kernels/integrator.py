@@ -1,9 +1,20 @@
-"""The single-thread compiled DEM loop: velocity Verlet for 3-DOF disks, Verlet-list contacts.
+"""The compiled DEM loop: velocity Verlet for 3-DOF disks, Verlet-list contacts, 1 or more threads.
 
 One step (as LAMMPS fix nve/sphere): half kick v += dt/2 F/M, drift x += dt v, forces at the new
-positions with the half-step velocities (springs advanced), half kick. Pair forces are computed
-once per pair (half list) into a force buffer; the floe pass sums it, adds wall and hull contacts
-and the external forcing, and integrates. The multi-thread loop is `floeflow.dem.kernels.owner`.
+positions with the half-step velocities (springs advanced), half kick. A step has two phases:
+
+1. pairs: the half Verlet list (each pair once, i < j) is split into equal ranges, one per thread;
+   a thread adds the force of each of its pairs to both floes in its own force buffer
+   ``buf[t]`` and advances the pair's tangential spring (each pair and spring has one owner);
+2. floes: the floes are split into equal ranges; a thread sums the buffers of its floes (and
+   zeroes them), adds wall and hull contacts and the external forcing, and integrates.
+
+On several threads (`_thread_region`) the threads stay inside one thread-pool region for all the
+steps between two neighbour-list builds and meet at a spin-then-yield barrier
+(`floeflow.dem.kernels.sync`, about 1 us) after each phase: a thread-pool fork-join per step cost
+about 1 ms on a loaded machine. Each pair is evaluated once, as on one thread; the result differs
+from the one-thread loop only in the order the per-thread buffers are summed (round-off), and is
+the same for the same number of threads, bit for bit.
 """
 
 from __future__ import annotations
@@ -11,12 +22,18 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 from numpy.typing import NDArray
 
 from floeflow.dem.kernels.contact import contact_force
 from floeflow.dem.kernels.hull import disk_polygon, nearest_level
-from floeflow.dem.kernels.neighbours import build_pairs_serial, carry_springs_serial
+from floeflow.dem.kernels.neighbours import (
+    build_pairs,
+    build_pairs_serial,
+    carry_springs,
+    carry_springs_serial,
+)
+from floeflow.dem.kernels.sync import barrier
 
 ERR_NONE = 0
 ERR_NAN = 1
@@ -27,6 +44,9 @@ ERR_WALL_OVERLAP = 4
 F64 = NDArray[np.float64]
 I64 = NDArray[np.int64]
 I8 = NDArray[np.int8]
+HullArrays = tuple[F64, F64, I64, F64, F64, F64, I64, I64, I64, I64]
+"""`HullShape` arrays: levels, edges, level offsets, bbox, bin x0, bin dx, bin count, bin offsets,
+bin start, bin edges (all empty without a hull)."""
 
 
 @njit(cache=True)
@@ -143,16 +163,7 @@ def _floe_chunk(
     flags: I64,
     walls: F64,
     wall_spring: F64,
-    hull_levels: F64,
-    hull_edges: F64,
-    hull_level_offsets: I64,
-    hull_bbox: F64,
-    bin_x0: F64,
-    bin_dx: F64,
-    bin_count: I64,
-    bin_offsets: I64,
-    bin_start: I64,
-    bin_edges: I64,
+    hull: HullArrays,
     hull_spring: F64,
     hull_sum: F64,
     hull_impulse: F64,
@@ -169,7 +180,9 @@ def _floe_chunk(
 ) -> None:
     """Per-floe pass: sum thread buffers, wall and hull contacts, then half kicks and drift.
 
-    ``walls`` = (has_walls, y_min, y_max) [m]; the hull is absent when ``hull_levels`` is empty.
+    ``walls`` = (has_walls, y_min, y_max) [m]; ``hull`` the `HullShape` arrays (levels, edges,
+    level offsets, bbox, bin x0, bin dx, bin count, bin offsets, bin start, bin edges), the hull
+    absent when its levels are empty.
     ``hull_sum[t]`` accumulates (F_x, F_y, M_z) on the hull [N, N, N m] (M_z about the origin);
     ``hull_impulse`` (n, 2) accumulates F dt per floe [N s]; ``hull_point`` (n, 3) keeps the last
     contact point (x, y) and a touching flag. ``err[t]`` = code * 2**32 + floe on a blow-up.
@@ -183,7 +196,7 @@ def _floe_chunk(
     td = flags[0] != 0
     tot = flags[1] != 0
     has_walls = walls[0] != 0.0
-    has_hull = hull_levels.shape[0] > 0
+    has_hull = hull[0].shape[0] > 0
     half = 0.5 * dt
     hx = 0.0
     hy = 0.0
@@ -245,22 +258,11 @@ def _floe_chunk(
                     wall_spring[i, 0] = 0.0
                     wall_spring[i, 1] = 0.0
             if has_hull:
-                lev = nearest_level(hull_levels, elev[i])
+                lev = nearest_level(hull[0], elev[i])
                 hit, qx, qy, nx, ny, overlap = disk_polygon(
-                    x,
-                    y,
-                    r,
-                    lev,
-                    hull_edges,
-                    hull_level_offsets,
-                    hull_bbox,
-                    bin_x0,
-                    bin_dx,
-                    bin_count,
-                    bin_offsets,
-                    bin_start,
-                    bin_edges,
-                )
+                    x, y, r, lev, hull[1], hull[2], hull[3], hull[4], hull[5], hull[6], hull[7],
+                    hull[8], hull[9],
+                )  # fmt: skip
                 if hit:
                     if overlap > 0.5 * r and err[t] < 0:
                         err[t] = ERR_HULL_OVERLAP * 2**32 + i
@@ -331,7 +333,9 @@ def _floe_chunk(
 
 @njit(cache=True)
 def _build(pos: F64, radius: F64, skin: float, n_threads: int) -> tuple[I64, I64, I64]:
-    return build_pairs_serial(pos, radius, skin)
+    if n_threads == 1:
+        return build_pairs_serial(pos, radius, skin)
+    return build_pairs(pos, radius, skin, n_threads, False)
 
 
 @njit(cache=True)
@@ -344,16 +348,32 @@ def _carry(
     old_touch: I8,
     n_threads: int,
 ) -> tuple[F64, I8]:
-    return carry_springs_serial(new_offsets, new_j, old_offsets, old_j, old_spring, old_touch)
+    if n_threads == 1:
+        return carry_springs_serial(new_offsets, new_j, old_offsets, old_j, old_spring, old_touch)
+    return carry_springs(new_offsets, new_j, old_offsets, old_j, old_spring, old_touch, n_threads)
 
 
 @njit(cache=True)
-def _pairs(
+def _thread_steps(
+    t: int,
+    n_threads: int,
+    bar: I64,
+    first_step: int,
+    n_steps: int,
+    half_skin2: float,
     pos: F64,
+    yaw: F64,
     vel: F64,
     omega: F64,
+    fc: F64,
+    tc: F64,
     radius: F64,
     mass: F64,
+    inv_m: F64,
+    inv_i: F64,
+    ext_f: F64,
+    ext_t: F64,
+    elev: F64,
     pair_i: I64,
     pair_j: I64,
     spring: F64,
@@ -361,126 +381,121 @@ def _pairs(
     buf: F64,
     params: F64,
     flags: I64,
-    dt: float,
-    update: bool,
-    n_threads: int,
-    err: I64,
-    counts: I64,
-) -> None:
-    _pair_chunk(
-        0,
-        pair_i.shape[0],
-        0,
-        pos,
-        vel,
-        omega,
-        radius,
-        mass,
-        pair_i,
-        pair_j,
-        spring,
-        touch,
-        buf,
-        params,
-        flags,
-        dt,
-        update,
-        err,
-        counts,
-    )
-
-
-@njit(cache=True)
-def _floes(
-    pos: F64,
-    yaw: F64,
-    vel: F64,
-    omega: F64,
-    fc: F64,
-    tc: F64,
-    buf: F64,
-    inv_m: F64,
-    inv_i: F64,
-    ext_f: F64,
-    ext_t: F64,
-    mass: F64,
-    radius: F64,
-    elev: F64,
-    params: F64,
-    flags: I64,
     walls: F64,
     wall_spring: F64,
-    hull_levels: F64,
-    hull_edges: F64,
-    hull_level_offsets: I64,
-    hull_bbox: F64,
-    bin_x0: F64,
-    bin_dx: F64,
-    bin_count: I64,
-    bin_offsets: I64,
-    bin_start: I64,
-    bin_edges: I64,
+    hull: HullArrays,
     hull_spring: F64,
     hull_sum: F64,
     hull_impulse: F64,
     hull_point: F64,
     ref_pos: F64,
     dt: float,
-    gather: bool,
-    update: bool,
-    finish: bool,
-    start: bool,
-    n_threads: int,
     err: I64,
-    counts: I64,
+    pair_counts: I64,
+    hull_counts: I64,
     max_disp2: F64,
+    progress: I64,
 ) -> None:
-    _floe_chunk(
-        0,
-        pos.shape[0],
-        0,
-        pos,
-        yaw,
-        vel,
-        omega,
-        fc,
-        tc,
-        buf,
-        inv_m,
-        inv_i,
-        ext_f,
-        ext_t,
-        mass,
-        radius,
-        elev,
-        params,
-        flags,
-        walls,
-        wall_spring,
-        hull_levels,
-        hull_edges,
-        hull_level_offsets,
-        hull_bbox,
-        bin_x0,
-        bin_dx,
-        bin_count,
-        bin_offsets,
-        bin_start,
-        bin_edges,
-        hull_spring,
-        hull_sum,
-        hull_impulse,
-        hull_point,
-        ref_pos,
-        dt,
-        gather,
-        update,
-        finish,
-        start,
-        err,
-        counts,
-        max_disp2,
-    )
+    """Steps ``first_step``.. of thread ``t`` of ``n_threads``: its pair range, a barrier, its
+    floe range, a barrier. Leaves (every thread at the same step) when a list rebuild is due, on
+    an error, or after ``n_steps``.
+
+    A flag read after the second barrier (errors, displacements) is written again only in the
+    floe phase of the next step, after the next first barrier, which every reader has passed, so
+    one copy suffices. ``progress[4 t: 4 t + 4]`` = (steps done, floe-floe contacts summed over
+    them, hull contacts summed, floe-floe contacts at the last step).
+    """
+    n = pos.shape[0]
+    m = pair_i.shape[0]
+    done = 0
+    pair_sum = 0
+    hull_total = 0
+    last = 0
+    step = first_step
+    while step <= n_steps:
+        _pair_chunk(
+            t * m // n_threads, (t + 1) * m // n_threads, t, pos, vel, omega, radius, mass,
+            pair_i, pair_j, spring, touch, buf, params, flags, dt, True, err, pair_counts,
+        )  # fmt: skip
+        if n_threads > 1:
+            barrier(bar, n_threads)
+        _floe_chunk(
+            t * n // n_threads, (t + 1) * n // n_threads, t, pos, yaw, vel, omega, fc, tc, buf,
+            inv_m, inv_i, ext_f, ext_t, mass, radius, elev, params, flags, walls, wall_spring,
+            hull, hull_spring, hull_sum, hull_impulse, hull_point, ref_pos, dt, True, True, True,
+            step < n_steps, err, hull_counts, max_disp2,
+        )  # fmt: skip
+        if n_threads > 1:
+            barrier(bar, n_threads)
+        pair_sum += pair_counts[t]
+        hull_total += hull_counts[t]
+        last = pair_counts[t]
+        done += 1
+        step += 1
+        stop = False
+        dmax = 0.0
+        for u in range(n_threads):
+            if err[u] >= 0:
+                stop = True
+            dmax = max(dmax, max_disp2[u])
+        if stop or dmax > half_skin2:
+            break
+    progress[4 * t] = done
+    progress[4 * t + 1] = pair_sum
+    progress[4 * t + 2] = hull_total
+    progress[4 * t + 3] = last
+
+
+@njit(cache=True, parallel=True)
+def _thread_region(
+    n_threads: int,
+    bar: I64,
+    first_step: int,
+    n_steps: int,
+    half_skin2: float,
+    pos: F64,
+    yaw: F64,
+    vel: F64,
+    omega: F64,
+    fc: F64,
+    tc: F64,
+    radius: F64,
+    mass: F64,
+    inv_m: F64,
+    inv_i: F64,
+    ext_f: F64,
+    ext_t: F64,
+    elev: F64,
+    pair_i: I64,
+    pair_j: I64,
+    spring: F64,
+    touch: I8,
+    buf: F64,
+    params: F64,
+    flags: I64,
+    walls: F64,
+    wall_spring: F64,
+    hull: HullArrays,
+    hull_spring: F64,
+    hull_sum: F64,
+    hull_impulse: F64,
+    hull_point: F64,
+    ref_pos: F64,
+    dt: float,
+    err: I64,
+    pair_counts: I64,
+    hull_counts: I64,
+    max_disp2: F64,
+    progress: I64,
+) -> None:
+    """`_thread_steps` on ``n_threads`` threads at once (one prange iteration per thread)."""
+    for t in prange(n_threads):
+        _thread_steps(
+            t, n_threads, bar, first_step, n_steps, half_skin2, pos, yaw, vel, omega, fc, tc,
+            radius, mass, inv_m, inv_i, ext_f, ext_t, elev, pair_i, pair_j, spring, touch, buf,
+            params, flags, walls, wall_spring, hull, hull_spring, hull_sum, hull_impulse,
+            hull_point, ref_pos, dt, err, pair_counts, hull_counts, max_disp2, progress,
+        )  # fmt: skip
 
 
 @njit(cache=True)
@@ -513,16 +528,7 @@ def advance_kernel(
     flags: I64,
     walls: F64,
     wall_spring: F64,
-    hull_levels: F64,
-    hull_edges: F64,
-    hull_level_offsets: I64,
-    hull_bbox: F64,
-    bin_x0: F64,
-    bin_dx: F64,
-    bin_count: I64,
-    bin_offsets: I64,
-    bin_start: I64,
-    bin_edges: I64,
+    hull: HullArrays,
     hull_spring: F64,
     hull_impulse: F64,
     hull_point: F64,
@@ -533,7 +539,8 @@ def advance_kernel(
     n_threads: int,
     out: F64,
 ) -> tuple[I64, I64, F64, I8]:
-    """Run ``n_steps`` velocity-Verlet steps in place on pos, yaw, vel, omega, fc, tc and springs.
+    """Run ``n_steps`` velocity-Verlet steps in place on pos, yaw, vel, omega, fc, tc and springs,
+    on ``n_threads`` threads; ``old_*`` is the start's half pair list (CSR by i, j > i).
 
     ``out`` (9,) receives: 0-2 the hull impulse (J_x, J_y, angular impulse about z) over the run
     [N s, N s, N m s]; 3 the sum over steps of floe-floe contacts; 4 the sum over steps of hull
@@ -545,7 +552,8 @@ def advance_kernel(
     n = pos.shape[0]
     buf = np.zeros((n_threads, n, 3))
     err = np.full(n_threads, -1, dtype=np.int64)
-    counts = np.zeros(n_threads, dtype=np.int64)
+    pair_counts = np.zeros(n_threads, dtype=np.int64)
+    hull_counts = np.zeros(n_threads, dtype=np.int64)
     hull_sum = np.zeros((n_threads, 3))
     scratch = np.zeros((n_threads, 3))
     max_disp2 = np.zeros(n_threads)
@@ -559,126 +567,33 @@ def advance_kernel(
     last_pairs = 0.0
     error = -1
     error_step = -1
-    if setup:
-        _pairs(
-            pos,
-            vel,
-            omega,
-            radius,
-            mass,
-            pair_i,
-            pair_j,
-            spring,
-            touch,
-            buf,
-            params,
-            flags,
-            dt,
-            False,
-            n_threads,
-            err,
-            counts,
-        )
-        _floes(
-            pos,
-            yaw,
-            vel,
-            omega,
-            fc,
-            tc,
-            buf,
-            inv_m,
-            inv_i,
-            ext_f,
-            ext_t,
-            mass,
-            radius,
-            elev,
-            params,
-            flags,
-            walls,
-            wall_spring,
-            hull_levels,
-            hull_edges,
-            hull_level_offsets,
-            hull_bbox,
-            bin_x0,
-            bin_dx,
-            bin_count,
-            bin_offsets,
-            bin_start,
-            bin_edges,
-            hull_spring,
-            scratch,
-            hull_impulse,
-            hull_point,
-            ref_pos,
-            dt,
-            True,
-            False,
-            False,
-            False,
-            n_threads,
-            err,
-            counts,
-            max_disp2,
-        )
+    if setup:  # forces of the start state, springs not advanced
+        _pair_chunk(
+            0, pair_i.shape[0], 0, pos, vel, omega, radius, mass, pair_i, pair_j, spring, touch,
+            buf, params, flags, dt, False, err, pair_counts,
+        )  # fmt: skip
+        _floe_chunk(
+            0, n, 0, pos, yaw, vel, omega, fc, tc, buf, inv_m, inv_i, ext_f, ext_t, mass, radius,
+            elev, params, flags, walls, wall_spring, hull, hull_spring, scratch, hull_impulse,
+            hull_point, ref_pos, dt, True, False, False, False, err, hull_counts, max_disp2,
+        )  # fmt: skip
         error = _first_error(err)
         if error >= 0:
             error_step = 0
-    if error < 0 and n_steps > 0:
-        _floes(
-            pos,
-            yaw,
-            vel,
-            omega,
-            fc,
-            tc,
-            buf,
-            inv_m,
-            inv_i,
-            ext_f,
-            ext_t,
-            mass,
-            radius,
-            elev,
-            params,
-            flags,
-            walls,
-            wall_spring,
-            hull_levels,
-            hull_edges,
-            hull_level_offsets,
-            hull_bbox,
-            bin_x0,
-            bin_dx,
-            bin_count,
-            bin_offsets,
-            bin_start,
-            bin_edges,
-            hull_spring,
-            scratch,
-            hull_impulse,
-            hull_point,
-            ref_pos,
-            dt,
-            False,
-            False,
-            False,
-            True,
-            n_threads,
-            err,
-            counts,
-            max_disp2,
-        )
-    half_skin2 = 0.25 * skin * skin
-    for step in range(1, n_steps + 1):
-        if error >= 0:
-            break
+    if error < 0 and n_steps > 0:  # the first half kick and drift
+        _floe_chunk(
+            0, n, 0, pos, yaw, vel, omega, fc, tc, buf, inv_m, inv_i, ext_f, ext_t, mass, radius,
+            elev, params, flags, walls, wall_spring, hull, hull_spring, scratch, hull_impulse,
+            hull_point, ref_pos, dt, False, False, False, True, err, hull_counts, max_disp2,
+        )  # fmt: skip
         error = _first_error(err)
         if error >= 0:
-            error_step = step
-            break
+            error_step = 1
+    half_skin2 = 0.25 * skin * skin
+    bar = np.zeros(2, dtype=np.int64)
+    progress = np.zeros(4 * n_threads, dtype=np.int64)
+    step = 1
+    while step <= n_steps and error < 0:
         if max_disp2.max() > half_skin2:
             new_offsets, new_i, new_j = _build(pos, radius, skin, n_threads)
             spring, touch = _carry(new_offsets, new_j, offsets, pair_j, spring, touch, n_threads)
@@ -687,76 +602,31 @@ def advance_kernel(
             pair_j = new_j
             ref_pos[:, :] = pos
             builds += 1.0
-        _pairs(
-            pos,
-            vel,
-            omega,
-            radius,
-            mass,
-            pair_i,
-            pair_j,
-            spring,
-            touch,
-            buf,
-            params,
-            flags,
-            dt,
-            True,
-            n_threads,
-            err,
-            counts,
-        )
-        c = counts.sum()
-        pair_total += c
-        last_pairs = c
-        _floes(
-            pos,
-            yaw,
-            vel,
-            omega,
-            fc,
-            tc,
-            buf,
-            inv_m,
-            inv_i,
-            ext_f,
-            ext_t,
-            mass,
-            radius,
-            elev,
-            params,
-            flags,
-            walls,
-            wall_spring,
-            hull_levels,
-            hull_edges,
-            hull_level_offsets,
-            hull_bbox,
-            bin_x0,
-            bin_dx,
-            bin_count,
-            bin_offsets,
-            bin_start,
-            bin_edges,
-            hull_spring,
-            hull_sum,
-            hull_impulse,
-            hull_point,
-            ref_pos,
-            dt,
-            True,
-            True,
-            True,
-            step < n_steps,
-            n_threads,
-            err,
-            counts,
-            max_disp2,
-        )
-        hull_total += counts.sum()
+        if n_threads == 1:
+            _thread_steps(
+                0, 1, bar, step, n_steps, half_skin2, pos, yaw, vel, omega, fc, tc, radius, mass,
+                inv_m, inv_i, ext_f, ext_t, elev, pair_i, pair_j, spring, touch, buf, params,
+                flags, walls, wall_spring, hull, hull_spring, hull_sum, hull_impulse, hull_point,
+                ref_pos, dt, err, pair_counts, hull_counts, max_disp2, progress,
+            )  # fmt: skip
+        else:
+            _thread_region(
+                n_threads, bar, step, n_steps, half_skin2, pos, yaw, vel, omega, fc, tc, radius,
+                mass, inv_m, inv_i, ext_f, ext_t, elev, pair_i, pair_j, spring, touch, buf,
+                params, flags, walls, wall_spring, hull, hull_spring, hull_sum, hull_impulse,
+                hull_point, ref_pos, dt, err, pair_counts, hull_counts, max_disp2, progress,
+            )  # fmt: skip
+        done = progress[0]
+        last_pairs = 0.0
+        for t in range(n_threads):
+            pair_total += progress[4 * t + 1]
+            hull_total += progress[4 * t + 2]
+            last_pairs += progress[4 * t + 3]
+        step += done
         error = _first_error(err)
         if error >= 0:
-            error_step = step
+            error_step = step - 1
+        if done == 0:  # pragma: no cover - every region runs at least one step
             break
     for t in range(n_threads):
         out[0] += hull_sum[t, 0] * dt
