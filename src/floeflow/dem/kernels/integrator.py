@@ -335,7 +335,7 @@ def _floe_chunk(
 def _build(pos: F64, radius: F64, skin: float, n_threads: int) -> tuple[I64, I64, I64]:
     if n_threads == 1:
         return build_pairs_serial(pos, radius, skin)
-    return build_pairs(pos, radius, skin, n_threads, False)
+    return build_pairs(pos, radius, skin, n_threads)
 
 
 @njit(cache=True)

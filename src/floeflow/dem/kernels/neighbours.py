@@ -62,16 +62,13 @@ def _scan_chunk(
     ncx: int,
     ncy: int,
     fill: bool,
-    full: bool,
     counts: NDArray[np.int64],
     offsets: NDArray[np.int64],
     pair_i: NDArray[np.int64],
     pair_j: NDArray[np.int64],
 ) -> None:
-    """Count (``fill`` False, into ``counts[i + 1]``) or list the pairs of floes lo..hi-1.
-
-    ``full``: list every neighbour j != i (each pair twice, once per direction); else j > i.
-    """
+    """Count (``fill`` False, into ``counts[i + 1]``) or list the pairs (i, j > i) of floes
+    lo..hi-1."""
     for i in range(lo, hi):
         cx = cell[i] % ncx
         cy = cell[i] // ncx
@@ -84,7 +81,7 @@ def _scan_chunk(
                 g = gy * ncx + gx
                 for q in range(start[g], start[g + 1]):
                     j = members[q]
-                    if (j != i) if full else (j > i):
+                    if j > i:
                         dx = pos[j, 0] - xi
                         dy = pos[j, 1] - yi
                         cut = ri + radius[j]
@@ -97,15 +94,37 @@ def _scan_chunk(
             counts[i + 1] = p
 
 
+@njit(cache=True)
+def _cells_for(
+    pos: NDArray[np.float64], radius: NDArray[np.float64], skin: float
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], int, int]:
+    """Cell list for a Verlet list with ``skin`` [m]: (cell of each floe, CSR start, members,
+    ncx, ncy), cells of side >= 2 max(r) + skin."""
+    rmax = 0.0
+    for i in range(pos.shape[0]):
+        rmax = max(rmax, radius[i])
+    cell, start, members, _, _, _, ncx, ncy = _cell_sort(pos, 2.0 * rmax + skin)
+    return cell, start, members, ncx, ncy
+
+
+@njit(cache=True)
+def _pair_arrays(
+    counts: NDArray[np.int64],
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """CSR offsets from per-floe pair counts (``counts[i + 1]``) and the empty pair arrays."""
+    offsets = np.cumsum(counts)
+    m = offsets[-1]
+    return offsets, np.empty(m, dtype=np.int64), np.empty(m, dtype=np.int64)
+
+
 @njit(cache=True, parallel=True)
 def build_pairs(
     pos: NDArray[np.float64],
     radius: NDArray[np.float64],
     skin: float,
     n_threads: int,
-    full: bool = False,
 ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
-    """Verlet list: pairs (i, j), i < j (or all j != i if ``full``), |x_i - x_j| < r_i + r_j + skin.
+    """Verlet half list: pairs (i, j), i < j, |x_i - x_j| < r_i + r_j + skin.
 
     Parameters
     ----------
@@ -117,54 +136,22 @@ def build_pairs(
     pair_i, pair_j : (m,) floe indices, grouped by i.
     """
     n = pos.shape[0]
-    rmax = 0.0
-    for i in range(n):
-        rmax = max(rmax, radius[i])
-    cell, start, members, _, _, _, ncx, ncy = _cell_sort(pos, 2.0 * rmax + skin)
+    cell, start, members, ncx, ncy = _cells_for(pos, radius, skin)
     counts = np.zeros(n + 1, dtype=np.int64)
     dummy = np.zeros(0, dtype=np.int64)
     for t in prange(n_threads):
+        lo, hi = t * n // n_threads, (t + 1) * n // n_threads
         _scan_chunk(
-            t * n // n_threads,
-            (t + 1) * n // n_threads,
-            pos,
-            radius,
-            skin,
-            cell,
-            start,
-            members,
-            ncx,
-            ncy,
-            False,
-            full,
-            counts,
-            dummy,
-            dummy,
-            dummy,
-        )
-    offsets = np.cumsum(counts)
-    m = offsets[n]
-    pair_i = np.empty(m, dtype=np.int64)
-    pair_j = np.empty(m, dtype=np.int64)
+            lo, hi, pos, radius, skin, cell, start, members, ncx, ncy, False, counts,
+            dummy, dummy, dummy,
+        )  # fmt: skip
+    offsets, pair_i, pair_j = _pair_arrays(counts)
     for t in prange(n_threads):
+        lo, hi = t * n // n_threads, (t + 1) * n // n_threads
         _scan_chunk(
-            t * n // n_threads,
-            (t + 1) * n // n_threads,
-            pos,
-            radius,
-            skin,
-            cell,
-            start,
-            members,
-            ncx,
-            ncy,
-            True,
-            full,
-            counts,
-            offsets,
-            pair_i,
-            pair_j,
-        )
+            lo, hi, pos, radius, skin, cell, start, members, ncx, ncy, True, counts,
+            offsets, pair_i, pair_j,
+        )  # fmt: skip
     return offsets, pair_i, pair_j
 
 
@@ -232,54 +219,21 @@ def _carry_chunk(
 def build_pairs_serial(
     pos: NDArray[np.float64], radius: NDArray[np.float64], skin: float
 ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
-    """`build_pairs` on the calling thread only (no thread-pool overhead, for small fields)."""
+    """`build_pairs` (half list) on the calling thread only: no thread pool, for small fields
+    and for callers inside a thread pool."""
     n = pos.shape[0]
-    rmax = 0.0
-    for i in range(n):
-        rmax = max(rmax, radius[i])
-    cell, start, members, _, _, _, ncx, ncy = _cell_sort(pos, 2.0 * rmax + skin)
+    cell, start, members, ncx, ncy = _cells_for(pos, radius, skin)
     counts = np.zeros(n + 1, dtype=np.int64)
     dummy = np.zeros(0, dtype=np.int64)
     _scan_chunk(
-        0,
-        n,
-        pos,
-        radius,
-        skin,
-        cell,
-        start,
-        members,
-        ncx,
-        ncy,
-        False,
-        False,
-        counts,
-        dummy,
-        dummy,
-        dummy,
-    )
-    offsets = np.cumsum(counts)
-    m = offsets[n]
-    pair_i = np.empty(m, dtype=np.int64)
-    pair_j = np.empty(m, dtype=np.int64)
+        0, n, pos, radius, skin, cell, start, members, ncx, ncy, False, counts, dummy,
+        dummy, dummy,
+    )  # fmt: skip
+    offsets, pair_i, pair_j = _pair_arrays(counts)
     _scan_chunk(
-        0,
-        n,
-        pos,
-        radius,
-        skin,
-        cell,
-        start,
-        members,
-        ncx,
-        ncy,
-        True,
-        False,
-        counts,
-        offsets,
-        pair_i,
-        pair_j,
-    )
+        0, n, pos, radius, skin, cell, start, members, ncx, ncy, True, counts, offsets,
+        pair_i, pair_j,
+    )  # fmt: skip
     return offsets, pair_i, pair_j
 
 
