@@ -28,7 +28,9 @@ def test_1024_disks_2000_steps_agree_with_lammps(tmp_path: Path) -> None:
     dt = stable_time_step(model)
     n_steps = 2000
     skin = 0.1 * r
-    final, out = advance(model, state, n_steps, dt, skin_m=skin)
+    final, out = advance(model, state, n_steps, dt, skin_m=skin, n_threads=1)
+    # the two-thread loop (pairs split between threads) against the same LAMMPS run
+    final2, _ = advance(model, state, n_steps, dt, skin_m=skin, n_threads=2)
     write_case(tmp_path, model, state, dt_s=dt, n_steps=n_steps, skin_m=skin)
     run_lammps(tmp_path, ranks=1, timeout_s=120)
     frames = read_dump(tmp_path / "dump.floes")
@@ -37,7 +39,8 @@ def test_1024_disks_2000_steps_agree_with_lammps(tmp_path: Path) -> None:
     moved = np.abs(final.position_m - pos).max() / (2 * r)
     assert moved > 0.1  # the disks travelled and collided (many contacts, friction, spin)
     assert out.floe_contacts_mean > 50
-    diff = np.abs(lmp[:, :2] - final.position_m).max() / (2 * r)
-    assert diff < 1e-6, f"max position difference {diff:.3g} diameters"
-    assert np.abs(lmp[:, 2:4] - final.velocity_m_s).max() < 1e-6 * 0.1
-    assert np.abs(lmp[:, 4] - final.yaw_rate_rad_s).max() < 1e-6
+    for run in (final, final2):
+        diff = np.abs(lmp[:, :2] - run.position_m).max() / (2 * r)
+        assert diff < 1e-6, f"max position difference {diff:.3g} diameters"
+        assert np.abs(lmp[:, 2:4] - run.velocity_m_s).max() < 1e-6 * 0.1
+        assert np.abs(lmp[:, 4] - run.yaw_rate_rad_s).max() < 1e-6
