@@ -40,6 +40,18 @@ def _nearest_on_edge(
     return px, py, (px - x) ** 2 + (py - y) ** 2
 
 
+@njit(cache=True, inline="always")
+def near_section(bbox: NDArray[np.float64], level: int, x: float, y: float, r: float) -> bool:
+    """Whether a disk (centre x, y, radius r [m]) reaches the bounding box of section ``level``:
+    a cheap inline test before `disk_polygon`."""
+    return not (
+        x + r < bbox[level, 0]
+        or x - r > bbox[level, 1]
+        or y + r < bbox[level, 2]
+        or y - r > bbox[level, 3]
+    )
+
+
 @njit(cache=True)
 def disk_polygon(
     x: float,
@@ -68,12 +80,7 @@ def disk_polygon(
     touching, qx, qy [m] (contact point on the hull), nx, ny (unit normal from the disk centre into
     the hull), overlap [m].
     """
-    if (
-        x + r < bbox[level, 0]
-        or x - r > bbox[level, 1]
-        or y + r < bbox[level, 2]
-        or y - r > bbox[level, 3]
-    ):
+    if not near_section(bbox, level, x, y, r):
         return False, 0.0, 0.0, 0.0, 0.0, 0.0
     x0 = bin_x0[level]
     dxb = bin_dx[level]

@@ -26,7 +26,7 @@ from numba import njit, prange
 from numpy.typing import NDArray
 
 from floeflow.dem.kernels.contact import contact_force
-from floeflow.dem.kernels.hull import disk_polygon, nearest_level
+from floeflow.dem.kernels.hull import disk_polygon, near_section, nearest_level
 from floeflow.dem.kernels.neighbours import (
     build_pairs,
     build_pairs_serial,
@@ -259,10 +259,15 @@ def _floe_chunk(
                     wall_spring[i, 1] = 0.0
             if has_hull:
                 lev = nearest_level(hull[0], elev[i])
-                hit, qx, qy, nx, ny, overlap = disk_polygon(
-                    x, y, r, lev, hull[1], hull[2], hull[3], hull[4], hull[5], hull[6], hull[7],
-                    hull[8], hull[9],
-                )  # fmt: skip
+                hit = False
+                qx = qy = nx = ny = overlap = 0.0
+                # most floes are far from the hull: an inline box test spares them the call,
+                # whose reference counting of the hull arrays alone costs hundreds of ns
+                if near_section(hull[3], lev, x, y, r):
+                    hit, qx, qy, nx, ny, overlap = disk_polygon(
+                        x, y, r, lev, hull[1], hull[2], hull[3], hull[4], hull[5], hull[6],
+                        hull[7], hull[8], hull[9],
+                    )  # fmt: skip
                 if hit:
                     if overlap > 0.5 * r and err[t] < 0:
                         err[t] = ERR_HULL_OVERLAP * 2**32 + i
