@@ -5,8 +5,8 @@ jittered hexagonal lattice at concentration C = 0.7 with random velocities (0.5 
 component) and yaw rates, no hull, no walls, SPEC §7 law (friction capped by the total normal force,
 as LAMMPS does), dt = T_c / 50, Verlet skin 0.2 r rebuilt on a half-skin displacement (LAMMPS:
 ``neigh_modify delay 0 every 1 check yes``). Prints disk-steps per second for each engine
-(floeflow on both cores and on one), the time per disk-step of floeflow on one thread from 1e3 to
-1e5 disks (1e6 with ``--full``), and as its LAST line the ratio floeflow (both cores) /
+(floeflow on both cores and on one), the time per disk-step of floeflow on one thread and on all
+from 1e3 to 1e5 disks (1e6 with ``--full``), and as its LAST line the ratio floeflow (both cores) /
 LAMMPS-2-ranks. LAMMPS's rate uses its own "Loop time"; floeflow's excludes compilation.
 
 Usage: ``PYTHONPATH=src python benchmarks/dem_vs_lammps.py [--disks 10000] [--steps 5000] [--full]``
@@ -86,11 +86,16 @@ def main() -> None:
     ff1, _, _ = time_floeflow(n, steps, 1)
     print(f"problem: {n} disks, C = 0.7, {steps} steps, {contacts:.2f} contacts per disk, ")
     print(f"         {builds} neighbour-list builds")
-    print("time per disk-step of floeflow (one thread) versus size:")
+    print(f"time per disk-step of floeflow versus size (1 thread; {cores} threads):")
     sizes = [1_000, 10_000, 100_000] + ([1_000_000] if args.full else [])
     for size in sizes:
-        rate, _, _ = time_floeflow(size, max(20, int(1e7 / size)), 1)
-        print(f"  {size:>9d} disks: {1e9 / rate:7.1f} ns per disk-step")
+        steps_s = max(20, int(1e7 / size))
+        one, _, _ = time_floeflow(size, steps_s, 1)
+        all_cores, _, _ = time_floeflow(size, steps_s, cores)
+        print(
+            f"  {size:>9d} disks: {1e9 / one:7.1f} ns; {1e9 / all_cores:7.1f} ns per disk-step "
+            f"(speed-up {all_cores / one:.2f})"
+        )
     l1 = time_lammps(n, steps, 1)
     l2 = time_lammps(n, steps, 2)
     print(f"floeflow ({cores} threads):  {ff:.3e} disk-steps/s")
