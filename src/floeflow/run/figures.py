@@ -98,7 +98,11 @@ def plot_snapshot(
     xy = np.asarray(floe_xy_m).reshape(-1, 2)
     rad = np.asarray(floe_radius_m).ravel()
     hull = np.asarray(hull_xy_m).reshape(-1, 2)
-    fig, ax = plt.subplots(figsize=(10, 5), constrained_layout=True)
+    pts = np.concatenate([xy, hull]) if xy.size else hull
+    span = np.ptp(pts, axis=0) + 2.0 * (float(rad.max()) if rad.size else 0.0)
+    # a figure of the field's own aspect (plus the colour bar): no empty margins
+    width = float(np.clip(4.2 * span[0] / max(float(span[1]), 1e-9) + 1.8, 5.0, 16.0))
+    fig, ax = plt.subplots(figsize=(width, 5), constrained_layout=True)
     if eta_m is not None and eta_x_m is not None and eta_y_m is not None:
         eta = np.asarray(eta_m)
         lim = float(np.nanmax(np.abs(eta))) or 1.0
