@@ -52,6 +52,7 @@ SUMMARY_KEYS = {
     "simulated_time_s",
     "wall_time_s",
     "n_floes_total",
+    "n_floes_dropped",
     "dem_dt_s",
     "converged",
     "floeflow_version",
@@ -79,8 +80,9 @@ def test_default_case_shortened_writes_every_output(tmp_path: Path) -> None:
     # Ice is present and touches the bow: R_ice is positive and finite (SPEC §9 sign).
     assert math.isfinite(on_disk["R_ice_N"]) and on_disk["R_ice_N"] > 0.0
     assert on_disk["n_floes_total"] > 50
+    assert 0 <= on_disk["n_floes_dropped"] < on_disk["n_floes_total"]
     ds = xr.open_dataset(out / "timeseries.nc")
-    for name in ("hull_force_x_n", "hull_impulse_x_n_s", "running_r_ice_n", "hull_contacts"):
+    for name in ("hull_force_x_n", "hull_impulse_x_n_s", "running_r_ice_n", "floes_dropped"):
         assert name in ds
     assert ds.time.values[-1] == pytest.approx(4.0)
     # R_ice is the time mean of the contact force after the transient, i.e. -sum(J_x)/T.

@@ -104,7 +104,8 @@ class Simulation:
         Dataset variables over ``time`` (end of each interval) [s]: hull_force_x_n,
         hull_force_y_n (mean force on the hull), hull_moment_n_m (yaw, about midship),
         hull_impulse_x_n_s, hull_impulse_y_n_s, floe_contacts, hull_contacts (mean per step),
-        n_floes, floes_entered, floes_left. R_ice = -mean(hull_force_x_n) (SPEC §9).
+        n_floes, floes_entered, floes_left, floes_dropped (found no room at the inlet).
+        R_ice = -mean(hull_force_x_n) (SPEC §9).
         """
         n_int = max(1, round(require_positive("duration_s", duration_s) / self.interval_s))
         rec: dict[str, list[float]] = {k: [] for k in _VARIABLES}
@@ -127,9 +128,11 @@ class Simulation:
                     external_torque_n_m=torque,
                     skin_m=self.skin_m,
                 )
-                n_in = n_out = 0
+                n_in = n_out = n_drop = 0
                 if self.window is not None:
+                    before = self.window.dropped
                     self.model, self.state, n_in, n_out = self.window.update(self.model, self.state)
+                    n_drop = self.window.dropped - before
                     if n_in:
                         check_time_step(self.model, self.dt_s)
                 self._intervals += 1
@@ -148,6 +151,7 @@ class Simulation:
                     self.state.n_floes,
                     n_in,
                     n_out,
+                    n_drop,
                 )
                 for key, value in zip(_VARIABLES, values, strict=True):
                     rec[key].append(float(value))
@@ -182,6 +186,7 @@ _VARIABLES = (
     "n_floes",
     "floes_entered",
     "floes_left",
+    "floes_dropped",
 )
 
 

@@ -10,7 +10,13 @@ import xarray as xr
 
 from floeflow.analysis import MeanEstimate, block_mean_estimate
 
-SUM_VARIABLES = ("hull_impulse_x_n_s", "hull_impulse_y_n_s", "floes_entered", "floes_left")
+SUM_VARIABLES = (
+    "hull_impulse_x_n_s",
+    "hull_impulse_y_n_s",
+    "floes_entered",
+    "floes_left",
+    "floes_dropped",
+)
 LAST_VARIABLES = ("n_floes",)
 N_BLOCKS = 10
 

@@ -27,6 +27,7 @@ def print_summary(summary: dict[str, Any], out_dir: Path) -> None:
         ("R_ice / R_water", f"{summary['R_ice_over_R_water']:.3g}", "-"),
         ("effective power", f"{summary['effective_power_W']:.4g}", "W"),
         ("floes streamed", f"{summary['n_floes_total']}", "-"),
+        ("floes without room at the inlet", f"{summary.get('n_floes_dropped', 0)}", "-"),
         ("simulated time", f"{summary['simulated_time_s']:.1f}", "s"),
         ("wall time", f"{summary['wall_time_s']:.1f}", "s"),
         ("DEM step", f"{summary['dem_dt_s']:.3g}", "s"),

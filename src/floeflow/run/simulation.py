@@ -280,6 +280,7 @@ def _annotate(series: Any) -> None:
         "n_floes": ("1", "floes in the window"),
         "floes_entered": ("1", "floes entering per output interval"),
         "floes_left": ("1", "floes leaving per output interval"),
+        "floes_dropped": ("1", "floes that could not enter at the inlet, per output interval"),
     }
     for name, (unit, long) in units.items():
         if name in series:
@@ -320,6 +321,8 @@ def _summary(
         "wall_time_s": wall_s,
         "n_floes_total": int(entered),
         "n_floes_max_in_window": int(series.n_floes.values.max(initial=0)),
+        # floes of the route that found no room at the inlet (disturbed ice reaching it)
+        "n_floes_dropped": int(series.floes_dropped.values.sum()),
         "dem_dt_s": setup.dt_s,
         "converged": bool(
             est.ci95 == 0.0
@@ -520,6 +523,7 @@ def _combine(summaries: list[dict[str, Any]], out_dir: Path, wall_s: float) -> d
             "simulated_time_s": sum(s["simulated_time_s"] for s in summaries),
             "wall_time_s": wall_s,
             "n_floes_total": sum(s["n_floes_total"] for s in summaries),
+            "n_floes_dropped": sum(s.get("n_floes_dropped", 0) for s in summaries),
             "converged": all(s["converged"] for s in summaries),
         }
     )

@@ -94,9 +94,10 @@ def _pair_chunk(
         rj = radius[j]
         rs = ri + rj
         if r2 >= rs * rs:
-            spring[p, 0] = 0.0
-            spring[p, 1] = 0.0
-            touch[p] = 0
+            if touch[p]:  # separated: drop the spring (most listed pairs stay apart: no write)
+                spring[p, 0] = 0.0
+                spring[p, 1] = 0.0
+                touch[p] = 0
             continue
         r = math.sqrt(r2)
         overlap = rs - r
@@ -359,6 +360,83 @@ def _carry(
 
 
 @njit(cache=True)
+def _pair_phase(
+    t: int,
+    n_threads: int,
+    pos: F64,
+    vel: F64,
+    omega: F64,
+    radius: F64,
+    mass: F64,
+    pair_i: I64,
+    pair_j: I64,
+    spring: F64,
+    touch: I8,
+    buf: F64,
+    params: F64,
+    flags: I64,
+    dt: float,
+    err: I64,
+    pair_counts: I64,
+) -> None:
+    """Phase 1 of a step on thread ``t``: the pairs of its share of the list.
+
+    The phases are functions of their own, not code inlined in the step loop: compiled inside
+    the loop, the pair loop ran about 15 % slower (measured on one thread).
+    """
+    m = pair_i.shape[0]
+    _pair_chunk(
+        t * m // n_threads, (t + 1) * m // n_threads, t, pos, vel, omega, radius, mass, pair_i,
+        pair_j, spring, touch, buf, params, flags, dt, True, err, pair_counts,
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def _floe_phase(
+    t: int,
+    n_threads: int,
+    pos: F64,
+    yaw: F64,
+    vel: F64,
+    omega: F64,
+    fc: F64,
+    tc: F64,
+    buf: F64,
+    inv_m: F64,
+    inv_i: F64,
+    ext_f: F64,
+    ext_t: F64,
+    mass: F64,
+    radius: F64,
+    elev: F64,
+    params: F64,
+    flags: I64,
+    walls: F64,
+    wall_spring: F64,
+    hull: HullArrays,
+    hull_spring: F64,
+    hull_sum: F64,
+    hull_impulse: F64,
+    hull_point: F64,
+    ref_pos: F64,
+    dt: float,
+    start: bool,
+    err: I64,
+    hull_counts: I64,
+    max_disp2: F64,
+) -> None:
+    """Phase 2 of a step on thread ``t``: its share of the floes (``start``: begin the next
+    step with its half kick and drift)."""
+    n = pos.shape[0]
+    _floe_chunk(
+        t * n // n_threads, (t + 1) * n // n_threads, t, pos, yaw, vel, omega, fc, tc, buf,
+        inv_m, inv_i, ext_f, ext_t, mass, radius, elev, params, flags, walls, wall_spring, hull,
+        hull_spring, hull_sum, hull_impulse, hull_point, ref_pos, dt, True, True, True, start,
+        err, hull_counts, max_disp2,
+    )  # fmt: skip
+
+
+@njit(cache=True)
 def _thread_steps(
     t: int,
     n_threads: int,
@@ -410,25 +488,22 @@ def _thread_steps(
     one copy suffices. ``progress[4 t: 4 t + 4]`` = (steps done, floe-floe contacts summed over
     them, hull contacts summed, floe-floe contacts at the last step).
     """
-    n = pos.shape[0]
-    m = pair_i.shape[0]
     done = 0
     pair_sum = 0
     hull_total = 0
     last = 0
     step = first_step
     while step <= n_steps:
-        _pair_chunk(
-            t * m // n_threads, (t + 1) * m // n_threads, t, pos, vel, omega, radius, mass,
-            pair_i, pair_j, spring, touch, buf, params, flags, dt, True, err, pair_counts,
+        _pair_phase(
+            t, n_threads, pos, vel, omega, radius, mass, pair_i, pair_j, spring, touch, buf,
+            params, flags, dt, err, pair_counts,
         )  # fmt: skip
         if n_threads > 1:
             barrier(bar, n_threads)
-        _floe_chunk(
-            t * n // n_threads, (t + 1) * n // n_threads, t, pos, yaw, vel, omega, fc, tc, buf,
-            inv_m, inv_i, ext_f, ext_t, mass, radius, elev, params, flags, walls, wall_spring,
-            hull, hull_spring, hull_sum, hull_impulse, hull_point, ref_pos, dt, True, True, True,
-            step < n_steps, err, hull_counts, max_disp2,
+        _floe_phase(
+            t, n_threads, pos, yaw, vel, omega, fc, tc, buf, inv_m, inv_i, ext_f, ext_t, mass,
+            radius, elev, params, flags, walls, wall_spring, hull, hull_spring, hull_sum,
+            hull_impulse, hull_point, ref_pos, dt, step < n_steps, err, hull_counts, max_disp2,
         )  # fmt: skip
         if n_threads > 1:
             barrier(bar, n_threads)
