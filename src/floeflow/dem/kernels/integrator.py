@@ -310,26 +310,42 @@ def _floe_chunk(
                     hull_spring[i, 0] = 0.0
                     hull_spring[i, 1] = 0.0
                     hull_point[i, 2] = 0.0
-            fc[i, 0] = fx
-            fc[i, 1] = fy
-            tc[i] = tz
+            if not start:  # kept for the state at the end (and the set-up); mid-run unread
+                fc[i, 0] = fx
+                fc[i, 1] = fy
+                tc[i] = tz
+        else:
+            fx = fc[i, 0]
+            fy = fc[i, 1]
+            tz = tc[i]
+        # half kicks dt/2 F/M (the same expression, and rounding, as two separate kicks)
+        kx = half * (fx + ext_f[i, 0]) * inv_m[i]
+        ky = half * (fy + ext_f[i, 1]) * inv_m[i]
+        kw = half * (tz + ext_t[i]) * inv_i[i]
+        vx = vel[i, 0]
+        vy = vel[i, 1]
+        w = omega[i]
         if finish:
-            vel[i, 0] += half * (fc[i, 0] + ext_f[i, 0]) * inv_m[i]
-            vel[i, 1] += half * (fc[i, 1] + ext_f[i, 1]) * inv_m[i]
-            omega[i] += half * (tc[i] + ext_t[i]) * inv_i[i]
+            vx += kx
+            vy += ky
+            w += kw
         if start:
-            vel[i, 0] += half * (fc[i, 0] + ext_f[i, 0]) * inv_m[i]
-            vel[i, 1] += half * (fc[i, 1] + ext_f[i, 1]) * inv_m[i]
-            omega[i] += half * (tc[i] + ext_t[i]) * inv_i[i]
-            pos[i, 0] += dt * vel[i, 0]
-            pos[i, 1] += dt * vel[i, 1]
-            yaw[i] += dt * omega[i]
-            s = pos[i, 0] + pos[i, 1] + vel[i, 0] + vel[i, 1] + omega[i]
-            if not math.isfinite(s) and err[t] < 0:
+            vx += kx
+            vy += ky
+            w += kw
+            x = pos[i, 0] + dt * vx
+            y = pos[i, 1] + dt * vy
+            pos[i, 0] = x
+            pos[i, 1] = y
+            yaw[i] += dt * w
+            if not math.isfinite(x + y + vx + vy + w) and err[t] < 0:
                 err[t] = ERR_NAN * 2**32 + i
-            ddx = pos[i, 0] - ref_pos[i, 0]
-            ddy = pos[i, 1] - ref_pos[i, 1]
+            ddx = x - ref_pos[i, 0]
+            ddy = y - ref_pos[i, 1]
             dmax = max(dmax, ddx * ddx + ddy * ddy)
+        vel[i, 0] = vx
+        vel[i, 1] = vy
+        omega[i] = w
     hull_sum[t, 0] += hx
     hull_sum[t, 1] += hy
     hull_sum[t, 2] += hm
