@@ -1,0 +1,163 @@
+"""Event-driven Lubachevsky-Stillinger growth: contact times, collision rules, invariants."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from floeflow.ice import Domain, Packer
+from floeflow.ice.kernels.growth import (
+    GROWTH_DONE,
+    GROWTH_MAX_EVENTS,
+    grow_disks,
+    pair_contact_time,
+)
+
+NO_RESCALE = 10**12
+
+
+def brute_pairs(x: np.ndarray, y: np.ndarray, r: np.ndarray, period: float = 0.0) -> int:
+    dx = x[:, None] - x[None, :]
+    if period > 0.0:
+        dx -= period * np.floor(dx / period + 0.5)
+    d2 = dx**2 + (y[:, None] - y[None, :]) ** 2
+    return int(np.triu(d2 < (r[:, None] + r[None, :]) ** 2, 1).sum())
+
+
+def test_pair_contact_time_against_the_analytic_roots() -> None:
+    # head-on, approaching at 1, sum of radii 0.5 growing at 0.1: 1 - tau = 0.5 + 0.1 tau
+    assert pair_contact_time(1.0, 0.0, -1.0, 0.0, 0.5, 0.1) == pytest.approx(0.5 / 1.1, rel=1e-14)
+    # receding at 0.1 but growing at 1: the growth catches up, 1 + 0.1 tau = 0.5 + tau
+    assert pair_contact_time(1.0, 0.0, 0.1, 0.0, 0.5, 1.0) == pytest.approx(0.5 / 0.9, rel=1e-14)
+    # receding faster than the growth, or passing by: never
+    assert pair_contact_time(1.0, 0.0, 1.0, 0.0, 0.5, 0.1) == math.inf
+    assert pair_contact_time(-2.0, 0.6, 1.0, 0.0, 0.5, 0.0) == math.inf
+    # oblique, no growth: |(-2 + tau, 0.3)| = 0.5 -> tau = 2 - 0.4
+    assert pair_contact_time(-2.0, 0.3, 1.0, 0.0, 0.5, 0.0) == pytest.approx(1.6, rel=1e-14)
+    # general case against numpy's roots of |dr + dv t|^2 - (s + g t)^2
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        dx, dy, dvx, dvy = rng.normal(size=4)
+        sig = 0.3 * math.hypot(dx, dy) * rng.random()
+        rate = 0.5 * rng.random()
+        coef = [dvx**2 + dvy**2 - rate**2, 2 * (dx * dvx + dy * dvy - sig * rate)]
+        coef.append(dx**2 + dy**2 - sig**2)
+        roots = [z.real for z in np.roots(coef) if abs(z.imag) < 1e-12 and z.real > 0]
+        expect = min(roots) if roots else math.inf
+        got = pair_contact_time(dx, dy, dvx, dvy, sig, rate)
+        assert got == pytest.approx(expect, rel=1e-9)
+    # touching and approaching: now
+    assert pair_contact_time(0.5, 0.0, -1.0, 0.0, 0.5, 0.0) == 0.0
+
+
+def test_wall_bounce_of_a_growing_disk() -> None:
+    # one disk r = 0.2 falling at 1 onto the lower wall, growing at ds/dt = 0.1; the box is one
+    # cell (cells >= 2 r s_end = 0.52 m), so the first event is the wall: gap 0.05 closes at
+    # 1 + r g = 1.02; the disk leaves at 2 r g + 1 (the bounce in the frame of its growing edge)
+    x, y = np.array([0.5]), np.array([0.25])
+    vx, vy = np.array([0.0]), np.array([-1.0])
+    r, m = np.array([0.2]), np.array([1.0])
+    st, s, n_ev, n_coll, _ = grow_disks(
+        x, y, vx, vy, r, m, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, False, 1, NO_RESCALE, 0.0, 1
+    )
+    tau = 0.05 / 1.02
+    assert st == GROWTH_MAX_EVENTS and n_ev == 1 and n_coll == 0
+    assert s == pytest.approx(1.0 + 0.1 * tau, rel=1e-14)
+    assert y[0] == pytest.approx(0.25 - tau, rel=1e-14)
+    assert y[0] - 0.2 * s == pytest.approx(0.0, abs=1e-15)  # touching the wall
+    assert vy[0] == pytest.approx(1.0 + 2 * 0.2 * 0.1, rel=1e-14) and vx[0] == 0.0
+
+
+def test_head_on_collision_of_growing_disks() -> None:
+    # equal disks r = 0.2 at x = 0.6, 1.4 meeting at 1 each, growing at 0.05: contact when
+    # 0.8 - 2 tau = 0.4 (1 + 0.05 tau); the normal relative speed 2 becomes 2 + 2 * 0.02
+    x, y = np.array([0.6, 1.4]), np.array([0.5, 0.5])
+    vx, vy = np.array([1.0, -1.0]), np.zeros(2)
+    r, m = np.array([0.2, 0.2]), np.ones(2)
+    _st, _s, n_ev, n_coll, _ = grow_disks(
+        x, y, vx, vy, r, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, 0.0, 1
+    )
+    tau = 0.4 / 2.02
+    assert n_ev == 1 and n_coll == 1
+    assert x.tolist() == pytest.approx([0.6 + tau, 1.4 - tau], rel=1e-14)
+    assert vx.tolist() == pytest.approx([-1.02, 1.02], rel=1e-14)
+    assert vy.tolist() == [0.0, 0.0]
+
+
+def random_disks(n: int, length: float, width: float, periodic: bool, seed: int):  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    r = rng.choice([0.05, 0.08, 0.12], n)
+    dom = Domain(length_m=length, width_m=width, boundary="periodic-x" if periodic else "inside")
+    x, y = Packer().place(r, dom, rng)
+    m = (r / r.mean()) ** 2
+    vx = rng.normal(size=n) / np.sqrt(m)
+    vy = rng.normal(size=n) / np.sqrt(m)
+    return x, y, vx, vy, r, m
+
+
+def test_momentum_and_energy_without_growth_periodic_in_x() -> None:
+    # periodic in x, walls in y: pair collisions conserve x momentum and (without growth)
+    # kinetic energy; disks cross the seam
+    x, y, vx, vy, r, m = random_disks(60, 3.0, 1.5, True, 2)
+    px0 = float(np.sum(m * vx))
+    ke0 = float(np.sum(m * (vx**2 + vy**2)))
+    st, s, _n_ev, n_coll, _ = grow_disks(
+        x, y, vx, vy, r, m, 1.0, 1.01, 1e-15, 0.0, 3.0, 0.0, 1.5, True, 20000, NO_RESCALE, 0.0, 1
+    )
+    assert st == GROWTH_MAX_EVENTS and n_coll > 5000
+    assert float(np.sum(m * vx)) == pytest.approx(px0, abs=1e-9 * abs(ke0))
+    assert float(np.sum(m * (vx**2 + vy**2))) == pytest.approx(ke0, rel=1e-9)
+    assert brute_pairs(x, y, r * s * (1 - 1e-9), 3.0) == 0
+    assert np.all((x >= 0.0) & (x < 3.0))
+
+
+def test_growth_heats_and_rescaling_holds_the_energy() -> None:
+    x, y, vx, vy, r, m = random_disks(60, 3.0, 1.5, False, 4)
+    ke0 = float(np.sum(m * (vx**2 + vy**2)))
+    args = (1.0, 1.5, 0.01, 0.0, 3.0, 0.0, 1.5, False, 3000)
+    a = [q.copy() for q in (x, y, vx, vy)]
+    grow_disks(*a, r, m, *args, NO_RESCALE, 0.0, 1)
+    assert float(np.sum(m * (a[2] ** 2 + a[3] ** 2))) > 1.1 * ke0  # collisions of growing disks
+    b = [q.copy() for q in (x, y, vx, vy)]
+    grow_disks(*b, r, m, *args, 1, 0.0, 1)  # rescaled after every event
+    assert float(np.sum(m * (b[2] ** 2 + b[3] ** 2))) == pytest.approx(ke0, rel=1e-12)
+
+
+@pytest.mark.parametrize("periodic", [False, True])
+def test_no_overlap_after_any_event(periodic: bool) -> None:
+    # one event per call, continuing from the returned state: nothing overlaps at any event
+    x, y, vx, vy, r, m = random_disks(40, 2.0, 1.0, periodic, 5)
+    s = 1.0
+    for k in range(600):
+        _st, s, *_ = grow_disks(
+            x, y, vx, vy, r, m, s, 1.25, 0.02, 0.0, 2.0, 0.0, 1.0, periodic, 1, 1000, 0.5, k
+        )
+        rs = r * s * (1 - 1e-12)
+        assert brute_pairs(x, y, rs, 2.0 if periodic else 0.0) == 0
+        assert np.all((y - rs >= 0.0) & (y + rs <= 1.0))
+        if not periodic:
+            assert np.all((x - rs >= 0.0) & (x + rs <= 2.0))
+
+
+def test_growth_to_the_target_with_hops_is_exact_and_reproducible() -> None:
+    # 60 disks from C ~ 0.49 to 0.72 (s = 1 + 1e-7), with relocation hops; same seed, same field
+    x, y, vx, vy, r, m = random_disks(60, 2.5, 1.2, False, 6)
+    c0 = float(np.sum(np.pi * r**2)) / 3.0
+    s0 = math.sqrt(c0 / 0.72)
+    r_target = r / s0
+    outs = []
+    for _ in range(2):
+        q = [v.copy() for v in (x, y, vx, vy)]
+        res = grow_disks(
+            *q, r_target, m, s0, 1.0 + 1e-7, 0.01, 0.0, 2.5, 0.0, 1.2, False, 10**7, 2000, 1.0, 9
+        )
+        outs.append((res, q))
+    (st, s, _n_ev, _, n_hop), (xf, yf, _, _) = outs[0]
+    assert st == GROWTH_DONE and s == pytest.approx(1.0 + 1e-7, rel=1e-12) and n_hop > 0
+    assert brute_pairs(xf, yf, r_target) == 0
+    assert np.all((xf - r_target >= 0.0) & (xf + r_target <= 2.5))
+    assert np.all((yf - r_target >= 0.0) & (yf + r_target <= 1.2))
+    assert outs[0][0] == outs[1][0]
+    assert np.array_equal(xf, outs[1][1][0]) and np.array_equal(yf, outs[1][1][1])
