@@ -3,6 +3,7 @@
 Usage:
     PYTHONPATH=src python benchmarks/fields.py            # default run, a few minutes
     PYTHONPATH=src python benchmarks/fields.py --full     # longer limits for Algorithms I and II
+    PYTHONPATH=src python benchmarks/fields.py --growth   # only: how far hard-disk LS growth gets
 
 Times are wall-clock on one core, after a warm-up call that compiles (or loads from the numba
 cache) every kernel: compile time is excluded. A method is skipped, with the reason printed,
@@ -29,6 +30,7 @@ from floeflow.ice import (
     violations,
 )
 from floeflow.ice.generators.base import Placer
+from floeflow.ice.kernels.growth import GROWTH_DONE, grow_disks
 
 CONCENTRATIONS = (0.4, 0.55, 0.6, 0.7, 0.8, 0.84, 0.85)
 """The issue's concentrations, plus 0.55: the highest that Algorithm I is allowed, for a
@@ -77,6 +79,67 @@ def pack_at_limit(seeds: int, limit_s: float) -> None:
             res = timed(Packer(relocate_tries=tries, max_seconds=limit_s), 10.0, 4.0, 0.84, seed)
             text = res if isinstance(res, str) else f"settled in {res[0]:.2f} s"
             print(f"{label:>11} seed {seed}: {text}")
+
+
+def growth_ceiling(seeds: int, c: float = 0.85, rate: float = 3e-3, hop: float = 1.0) -> None:
+    """Event-driven Lubachevsky-Stillinger growth (floeflow.ice.kernels.growth) towards C on
+    10 m x 4 m between walls, from a pack field at C = 0.7 (radii scaled down), in chunks of 1e6
+    events until C is reached or a chunk adds less than 1e-4 to C (jammed)."""
+    print(
+        f"\n== LS growth towards C = {c}, 10 m x 4 m, walls, ds/dt = {rate:g}, "
+        f"{hop:g} hop tries per collision =="
+    )
+    one = np.array([0.5])
+    grow_disks(
+        one,
+        one.copy(),
+        one * 0,
+        one * 0,
+        one * 0.1,
+        one,
+        1,
+        1.1,
+        0.1,
+        0,
+        1,
+        0,
+        1,
+        False,
+        9,
+        9,
+        0,
+        1,
+    )
+    for seed in range(1, seeds + 1):
+        rng = np.random.default_rng(seed)
+        dom = Domain(length_m=10.0, width_m=4.0)
+        r = 0.5 * floe_diameters(guo2018(), domain_area_m2=dom.area_m2, concentration=c, rng=rng)
+        t0 = time.perf_counter()
+        s = float(np.sqrt(0.7 / c))
+        x, y = Packer().place(r * s, dom, rng)
+        mass = (r / r.mean()) ** 2
+        vx = rng.normal(size=r.size) / np.sqrt(mass) * r.mean()
+        vy = rng.normal(size=r.size) / np.sqrt(mass) * r.mean()
+        events = 0
+        trace = []
+        for chunk in range(30):
+            before = s
+            status, s, n_ev, _, _ = grow_disks(
+                x, y, vx, vy, r, mass, s, 1.0 + 1e-7, rate, 0.0, 10.0, 0.0, 4.0, False,
+                1_000_000, 2000, hop, seed + chunk,
+            )  # fmt: skip
+            events += n_ev
+            trace.append(f"{c * min(s, 1.0) ** 2:.4f}")
+            if status == GROWTH_DONE or c * (s**2 - before**2) < 1e-4:
+                break
+        dt = time.perf_counter() - t0
+        n_pair, n_out = violations(x, y, r * min(s, 1.0) * (1.0 - 1e-9), dom)
+        assert n_pair == 0 and n_out == 0
+        what = "reached" if s >= 1.0 else "jammed at"
+        print(
+            f"seed {seed}: {what} C = {c * min(s, 1.0) ** 2:.4f} after {events / 1e6:.1f}e6 "
+            f"events, {dt:.1f} s (C per 1e6 events: {' '.join(trace)})"
+        )
 
 
 def warm_up() -> None:
@@ -175,7 +238,11 @@ def route_timing(length_m: float) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full", action="store_true", help="60 s limits, route of 500 m")
+    parser.add_argument("--growth", action="store_true", help="only the LS growth runs")
     args = parser.parse_args()
+    if args.growth:
+        growth_ceiling(6)
+        return
     limit = 60.0 if args.full else 15.0
     warm_up()
     methods_table(limit)
