@@ -81,35 +81,23 @@ def pack_at_limit(seeds: int, limit_s: float) -> None:
             print(f"{label:>11} seed {seed}: {text}")
 
 
-def growth_ceiling(seeds: int, c: float = 0.85, rate: float = 3e-3, hop: float = 1.0) -> None:
+def growth_ceiling(
+    seeds: int, c: float = 0.85, rate: float = 3e-3, hop: float = 1.0, thermostat: bool = True
+) -> None:
     """Event-driven Lubachevsky-Stillinger growth (floeflow.ice.kernels.growth) towards C on
     10 m x 4 m between walls, from a pack field at C = 0.7 (radii scaled down), in chunks of 1e6
-    events until C is reached or a chunk adds less than 1e-4 to C (jammed)."""
+    events (each restarts at ds/dt = rate) until C is reached or a chunk adds less than 1e-4 to
+    C (jammed). pack does not use it (docs/fields.md, Limits)."""
+    kind = "thermostat" if thermostat else "no thermostat"
     print(
-        f"\n== LS growth towards C = {c}, 10 m x 4 m, walls, ds/dt = {rate:g}, "
+        f"\n== LS growth towards C = {c}, 10 m x 4 m, walls, ds/dt = {rate:g} ({kind}), "
         f"{hop:g} hop tries per collision =="
     )
     one = np.array([0.5])
     grow_disks(
-        one,
-        one.copy(),
-        one * 0,
-        one * 0,
-        one * 0.1,
-        one,
-        1,
-        1.1,
-        0.1,
-        0,
-        1,
-        0,
-        1,
-        False,
-        9,
-        9,
-        0,
-        1,
-    )
+        one, one.copy(), one * 0, one * 0, one * 0.1, one, 1, 1.1, 0.1, 0, 1, 0, 1, False, 9, 9,
+        thermostat, 0, 1,
+    )  # fmt: skip
     for seed in range(1, seeds + 1):
         rng = np.random.default_rng(seed)
         dom = Domain(length_m=10.0, width_m=4.0)
@@ -126,7 +114,7 @@ def growth_ceiling(seeds: int, c: float = 0.85, rate: float = 3e-3, hop: float =
             before = s
             status, s, n_ev, _, _ = grow_disks(
                 x, y, vx, vy, r, mass, s, 1.0 + 1e-7, rate, 0.0, 10.0, 0.0, 4.0, False,
-                1_000_000, 2000, hop, seed + chunk,
+                1_000_000, 2000, thermostat, hop, seed + chunk,
             )  # fmt: skip
             events += n_ev
             trace.append(f"{c * min(s, 1.0) ** 2:.4f}")
@@ -241,7 +229,8 @@ def main() -> None:
     parser.add_argument("--growth", action="store_true", help="only the LS growth runs")
     args = parser.parse_args()
     if args.growth:
-        growth_ceiling(6)
+        growth_ceiling(6, rate=1e-3)
+        growth_ceiling(6, c=0.84, rate=6e-3, thermostat=False)  # compare pack_at_limit
         return
     limit = 60.0 if args.full else 15.0
     warm_up()

@@ -60,7 +60,7 @@ def test_wall_bounce_of_a_growing_disk() -> None:
     vx, vy = np.array([0.0]), np.array([-1.0])
     r, m = np.array([0.2]), np.array([1.0])
     st, s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, m, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, False, 1, NO_RESCALE, 0.0, 1
+        x, y, vx, vy, r, m, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, False, 1, NO_RESCALE, False, 0.0, 1
     )
     tau = 0.05 / 1.02
     assert st == GROWTH_MAX_EVENTS and n_ev == 1 and n_coll == 0
@@ -77,7 +77,7 @@ def test_head_on_collision_of_growing_disks() -> None:
     vx, vy = np.array([1.0, -1.0]), np.zeros(2)
     r, m = np.array([0.2, 0.2]), np.ones(2)
     _st, _s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, 0.0, 1
+        x, y, vx, vy, r, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, False, 0.0, 1
     )
     tau = 0.4 / 2.02
     assert n_ev == 1 and n_coll == 1
@@ -104,7 +104,25 @@ def test_momentum_and_energy_without_growth_periodic_in_x() -> None:
     px0 = float(np.sum(m * vx))
     ke0 = float(np.sum(m * (vx**2 + vy**2)))
     st, s, _n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, m, 1.0, 1.01, 1e-15, 0.0, 3.0, 0.0, 1.5, True, 20000, NO_RESCALE, 0.0, 1
+        x,
+        y,
+        vx,
+        vy,
+        r,
+        m,
+        1.0,
+        1.01,
+        1e-15,
+        0.0,
+        3.0,
+        0.0,
+        1.5,
+        True,
+        20000,
+        NO_RESCALE,
+        False,
+        0.0,
+        1,
     )
     assert st == GROWTH_MAX_EVENTS and n_coll > 5000
     assert float(np.sum(m * vx)) == pytest.approx(px0, abs=1e-9 * abs(ke0))
@@ -118,21 +136,40 @@ def test_growth_heats_and_rescaling_holds_the_energy() -> None:
     ke0 = float(np.sum(m * (vx**2 + vy**2)))
     args = (1.0, 1.5, 0.01, 0.0, 3.0, 0.0, 1.5, False, 3000)
     a = [q.copy() for q in (x, y, vx, vy)]
-    grow_disks(*a, r, m, *args, NO_RESCALE, 0.0, 1)
+    grow_disks(*a, r, m, *args, NO_RESCALE, False, 0.0, 1)
     assert float(np.sum(m * (a[2] ** 2 + a[3] ** 2))) > 1.1 * ke0  # collisions of growing disks
     b = [q.copy() for q in (x, y, vx, vy)]
-    grow_disks(*b, r, m, *args, 1, 0.0, 1)  # rescaled after every event
+    grow_disks(*b, r, m, *args, 1, False, 0.0, 1)  # rescaled after every event
     assert float(np.sum(m * (b[2] ** 2 + b[3] ** 2))) == pytest.approx(ke0, rel=1e-12)
 
 
 @pytest.mark.parametrize("periodic", [False, True])
 def test_no_overlap_after_any_event(periodic: bool) -> None:
     # one event per call, continuing from the returned state: nothing overlaps at any event
+    # (velocities rescaled after every event, every other call with the thermostat)
     x, y, vx, vy, r, m = random_disks(40, 2.0, 1.0, periodic, 5)
     s = 1.0
     for k in range(600):
         _st, s, *_ = grow_disks(
-            x, y, vx, vy, r, m, s, 1.25, 0.02, 0.0, 2.0, 0.0, 1.0, periodic, 1, 1000, 0.5, k
+            x,
+            y,
+            vx,
+            vy,
+            r,
+            m,
+            s,
+            1.25,
+            0.02,
+            0.0,
+            2.0,
+            0.0,
+            1.0,
+            periodic,
+            1,
+            1,
+            k % 2 == 1,
+            0.5,
+            k,
         )
         rs = r * s * (1 - 1e-12)
         assert brute_pairs(x, y, rs, 2.0 if periodic else 0.0) == 0
@@ -141,7 +178,8 @@ def test_no_overlap_after_any_event(periodic: bool) -> None:
             assert np.all((x - rs >= 0.0) & (x + rs <= 2.0))
 
 
-def test_growth_to_the_target_with_hops_is_exact_and_reproducible() -> None:
+@pytest.mark.parametrize("thermostat", [False, True])
+def test_growth_to_the_target_with_hops_is_exact_and_reproducible(thermostat: bool) -> None:
     # 60 disks from C ~ 0.49 to 0.72 (s = 1 + 1e-7), with relocation hops; same seed, same field
     x, y, vx, vy, r, m = random_disks(60, 2.5, 1.2, False, 6)
     c0 = float(np.sum(np.pi * r**2)) / 3.0
@@ -151,7 +189,22 @@ def test_growth_to_the_target_with_hops_is_exact_and_reproducible() -> None:
     for _ in range(2):
         q = [v.copy() for v in (x, y, vx, vy)]
         res = grow_disks(
-            *q, r_target, m, s0, 1.0 + 1e-7, 0.01, 0.0, 2.5, 0.0, 1.2, False, 10**7, 2000, 1.0, 9
+            *q,
+            r_target,
+            m,
+            s0,
+            1.0 + 1e-7,
+            0.01,
+            0.0,
+            2.5,
+            0.0,
+            1.2,
+            False,
+            10**7,
+            2000,
+            thermostat,
+            1.0,
+            9,
         )
         outs.append((res, q))
     (st, s, _n_ev, _, n_hop), (xf, yf, _, _) = outs[0]

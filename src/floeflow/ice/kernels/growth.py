@@ -9,8 +9,9 @@ centre distance vector dr and relative velocity dv touches again after the small
 a = dv.dv - ((r_i + r_j) g)^2, b = dr.dv - (r_i + r_j)^2 s g, c = dr.dr - ((r_i + r_j) s)^2.
 At contact the normal relative velocity u_n (along the unit vector n from j to i) is reflected
 in the frame of the growing surfaces, u_n -> 2 (r_i + r_j) g - u_n, which heats the system; the
-kinetic energy is rescaled now and then to keep the growth slow against the thermal motion
-(with the growth rate scaled alike, so that this is a change of the time unit only).
+velocities are rescaled to the starting kinetic energy now and then, either keeping g (a
+thermostat: the growth stays equally fast against the thermal motion) or scaling g alike (a
+change of time unit only: the growth slows against the heating motion as the pressure rises).
 
 Events: pair collisions, wall collisions and cell crossings on a fixed cell grid of cells at
 least 2 max(r) s_end wide; one pending event per disk (the earliest), held in an indexed binary
@@ -162,15 +163,18 @@ def _predict(  # type: ignore[no-untyped-def]
         t = max((y_lo + cy * hy - yi) / vy[i], 0.0)
         if t < best:
             best, kind = t, EV_CELL_Y_LO
-    # pairs in the 3 x 3 cells around
+    # pairs in the 3 x 3 cells around, own cell first (an early small `best` skips more)
     period = x_hi - x_lo
-    for ddx in range(-1, 2):
+    for ddx in (0, -1, 1):
         ccx = cx + ddx
         if periodic:
             ccx = ccx % ncx
         elif ccx < 0 or ccx >= ncx:
             continue
-        for ccy in range(max(cy - 1, 0), min(cy + 2, ncy)):
+        for ddy in (0, -1, 1):
+            ccy = cy + ddy
+            if ccy < 0 or ccy >= ncy:
+                continue
             c = ccx * ncy + ccy
             for q in range(cell_count[c]):
                 j = cell_items[c, q]
@@ -182,7 +186,13 @@ def _predict(  # type: ignore[no-untyped-def]
                     dx -= period * math.floor(dx / period + 0.5)
                 dy = yi - (y[j] + vy[j] * dt)
                 sig = ri + r[j]
-                t = pair_contact_time(dx, dy, vx[i] - vx[j], vy[i] - vy[j], sig * s_now, sig * g)
+                dvx = vx[i] - vx[j]
+                dvy = vy[i] - vy[j]
+                # cannot touch before `best`: closing speed <= |dvx| + |dvy| + sig g (no root)
+                reach = sig * s_now + (abs(dvx) + abs(dvy) + sig * g) * best
+                if dx * dx + dy * dy > reach * reach:
+                    continue
+                t = pair_contact_time(dx, dy, dvx, dvy, sig * s_now, sig * g)
                 if t < best:
                     best, kind, partner = t, EV_PAIR, j
     ev_t[i] = now + best
@@ -244,7 +254,7 @@ def _fits(  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def grow_disks(  # type: ignore[no-untyped-def]
     x, y, vx, vy, r, mass, s_start, s_end, growth_rate, x_lo, x_hi, y_lo, y_hi, periodic,
-    max_events, rescale_every, hop_tries, seed,
+    max_events, rescale_every, thermostat, hop_tries, seed,
 ):  # fmt: skip
     """Grow hard disks of radii ``r`` s from s_start to s_end in place (x, y, vx, vy).
 
@@ -262,15 +272,20 @@ def grow_disks(  # type: ignore[no-untyped-def]
     s_start, s_end : float
         Scale of the radii at the start and at the end.
     growth_rate : float
-        ds/dt, in inverse time units, while the kinetic energy is at its starting value (the
-        energy is rescaled to that value every ``rescale_every`` events, the rate with it).
+        ds/dt at the start [1 / time unit].
     x_lo, x_hi, y_lo, y_hi : float
         The box [m]; walls in y, and in x unless ``periodic`` (period x_hi - x_lo, then at
         least 3 cells of 2 max(r) s_end long).
     max_events : int
         Give up after this many events.
     rescale_every : int
-        Events between kinetic-energy rescalings.
+        Events between rescalings of the velocities to the starting kinetic energy.
+    thermostat : bool
+        True: ds/dt stays ``growth_rate``, so the growth stays equally fast against the
+        thermal motion (every event is predicted anew at each rescaling). False: ds/dt is
+        rescaled with the velocities, a mere change of time unit, so the collisions of the
+        growing disks heat the packing and the growth slows against the thermal motion as the
+        pressure rises (plain LS without a thermostat; cheaper).
     hop_tries : float
         Relocation attempts per pair collision: the smaller disk of the pair jumps to a uniformly
         random spot where it overlaps nothing (the disks that collide most are the caged ones).
@@ -465,8 +480,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
                 heap_update(ev_t, heap, where, a)
                 hop_credit = 0.0
         if n_events % rescale_every == 0:
-            # bring every disk to `now`, rescale velocities to the starting kinetic energy and
-            # the growth rate alike: every pending event time stretches about `now`
+            # bring every disk to `now` and rescale the velocities to the starting kinetic energy
             ke = 0.0
             for k in range(n):
                 dt = now - tl[k]
@@ -478,11 +492,26 @@ def grow_disks(  # type: ignore[no-untyped-def]
             for k in range(n):
                 vx[k] *= lam
                 vy[k] *= lam
-                if ev_t[k] < math.inf:
-                    ev_t[k] = now + (ev_t[k] - now) / lam
             s_ref = s_now
             t_ref = now
-            g *= lam
+            if thermostat:
+                # the growth rate stays: every trajectory changes, so predict every event anew
+                for k in range(n):
+                    _predict(
+                        k, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                        ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
+                        ev_t, ev_type, ev_partner, ev_pcount,
+                    )  # fmt: skip
+                heap[:] = np.argsort(ev_t, kind="mergesort")
+                for k in range(n):
+                    where[heap[k]] = k
+            else:
+                # the growth rate scales alike: a change of time unit, every pending event
+                # time stretches about `now`
+                g *= lam
+                for k in range(n):
+                    if ev_t[k] < math.inf:
+                        ev_t[k] = now + (ev_t[k] - now) / lam
     s_final = s_ref + g * (now - t_ref)
     for k in range(n):
         dt = now - tl[k]
