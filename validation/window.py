@@ -1,10 +1,11 @@
 """Sensitivity of R_ice to the window around the ship, over several ice fields (seeds).
 
-The default case (KCS, Fr 0.12, C 0.6, h 0.02 m, waves, 40 s) against two variants: the inlet
-and outlet distances (ahead of the bow, behind the stern) doubled with the route width kept, and
-the route width across the ship doubled (more ice beside the channel) with the inlet and outlet
-kept. Each is run on ``--seeds`` independent ice fields; a variant's R_ice is the mean over its
-seeds with the Student-t 95 % interval of their spread. Writes ``window.json`` and
+The default case (KCS, Fr 0.12, C 0.6, h 0.02 m, waves, 40 s) against variants: the inlet and
+outlet distances (ahead of the bow, behind the stern) doubled; the inlet distance alone doubled
+and tripled; the route width across the ship doubled (more ice beside the channel). Each keeps
+the other extents and the length of the averaging period. Each is run on ``--seeds``
+independent ice fields; a variant's R_ice is the mean over its seeds with the Student-t 95 %
+interval of their spread. Writes ``window.json`` and
 ``window.png`` into the output folder; finished runs are reused.
 
     python validation/window.py [--out runs/window] [--seeds 3] [--duration 40]
@@ -28,16 +29,22 @@ def variants(duration_s: float, seeds: int) -> dict[str, list[str]]:
     ahead, behind = window_extents_m(setup)
     common = [f"run.seeds={seeds}"]
     same = [f"run.duration={duration_s}", f"run.transient={setup.transient_s}", *common]
+
+    def longer_inlet(factor: float) -> list[str]:
+        # the bow meets the ice later by the extra inlet length / U: keep the averaging length
+        extra = (factor - 1.0) * ahead / setup.speed_m_s
+        return [
+            f"window.ahead={factor * ahead}",
+            f"run.transient={setup.transient_s + extra}",
+            f"run.duration={duration_s + extra}",
+            *common,
+        ]
+
     return {
         "baseline": same,
-        "inlet and outlet x 2": [
-            f"window.ahead={2 * ahead}",
-            f"window.behind={2 * behind}",
-            # the bow meets the ice later by ahead / U: keep the same averaging length
-            f"run.transient={setup.transient_s + ahead / setup.speed_m_s}",
-            f"run.duration={duration_s + ahead / setup.speed_m_s}",
-            *common,
-        ],
+        "inlet and outlet x 2": [*longer_inlet(2.0), f"window.behind={2 * behind}"],
+        "inlet x 2": longer_inlet(2.0),
+        "inlet x 3": longer_inlet(3.0),
         "width x 2": [f"ice.field_width={2 * base.ice.field_width}", *same],
     }
 

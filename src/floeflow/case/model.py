@@ -91,7 +91,7 @@ class WindowConfig(_Section):
     """The window around the ship through which the ice route streams (SPEC §8)."""
 
     ahead: float | None = Field(
-        None, gt=0, description="inlet distance ahead of the bow [m]; None: max(1 m, Lpp / 4)"
+        None, gt=0, description="inlet distance ahead of the bow [m]; None: max(2 m, Lpp / 2)"
     )
     behind: float | None = Field(
         None, gt=0, description="outlet distance behind the stern [m]; None: max(0.5 m, Lpp / 8)"

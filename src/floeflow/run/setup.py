@@ -119,7 +119,9 @@ def resolve_case(case: Case) -> RunSetup:
             f"({fsd.max_diameter_m:.3g} m); widen the route or scale the floes down."
         )
     lpp = float(hull.lpp_m)
-    ahead = case.window.ahead if case.window.ahead is not None else max(1.0, 0.25 * lpp)
+    # Lpp / 4 ahead gave R_ice 40-60 % low: the bow's disturbance reached the inlet, which then
+    # dropped floes (validation/window.py); Lpp / 2 and 3 Lpp / 4 agree within their intervals
+    ahead = case.window.ahead if case.window.ahead is not None else max(2.0, 0.5 * lpp)
     behind = case.window.behind if case.window.behind is not None else max(0.5, 0.125 * lpp)
     x_max = 0.5 * lpp + ahead
     x_min = -0.5 * lpp - behind
