@@ -4,6 +4,7 @@ Usage:
     PYTHONPATH=src python benchmarks/fields.py            # default run, a few minutes
     PYTHONPATH=src python benchmarks/fields.py --full     # longer limits for Algorithms I and II
     PYTHONPATH=src python benchmarks/fields.py --growth   # only: how far hard-disk LS growth gets
+    PYTHONPATH=src python benchmarks/fields.py --pack     # only: pack at C = 0.84 and 0.85
 
 Times are wall-clock on one core, after a warm-up call that compiles (or loads from the numba
 cache) every kernel: compile time is excluded. A method is skipped, with the reason printed,
@@ -34,7 +35,7 @@ from floeflow.ice.kernels.growth import GROWTH_DONE, grow_disks
 
 CONCENTRATIONS = (0.4, 0.55, 0.6, 0.7, 0.8, 0.84, 0.85)
 """The issue's concentrations, plus 0.55: the highest that Algorithm I is allowed, for a
-speed-up of pack over it at a concentration where it works hard, and 0.84: pack's limit."""
+speed-up of pack over it at a concentration where it works hard, and 0.84: FIRE's limit."""
 DOMAINS = ((2.0, 1.0), (10.0, 4.0), (100.0, 10.0))
 """2 m x 1 m (about 35 floes at C = 0.7) is where Algorithm II with the paper's population
 finishes, so pack's speed-up over it is measured there; the issue's domains follow."""
@@ -70,15 +71,21 @@ def try_pack_beyond(length: float, width: float, c: float, limit_s: float) -> st
     return f"settled in {time.perf_counter() - t0:.2f} s (this seed)"
 
 
-def pack_at_limit(seeds: int, limit_s: float) -> None:
-    """pack at its limit C = 0.84 on 10 m x 4 m over several seeds, with and without relocation."""
-    print(f"\n== pack at C = 0.84, 10 m x 4 m, seeds 1-{seeds} (limit {limit_s:g} s) ==")
-    for tries in (200, 0):
-        label = "relocation" if tries else "plain FIRE"
+def pack_at_limit(seeds: int, limit_s: float, fire: bool = True) -> None:
+    """pack at C = 0.84 and 0.85 on 10 m x 4 m over several seeds (LS growth from C = 0.7), and
+    at 0.84 with FIRE and relocation alone (the path below C = 0.80) for comparison."""
+    print(f"\n== pack at C = 0.84 and 0.85, 10 m x 4 m, seeds 1-{seeds} (limit {limit_s:g} s) ==")
+    runs: list[tuple[str, Packer, float]] = [
+        ("LS growth", Packer(max_seconds=limit_s, growth_max_seconds=limit_s), 0.84),
+        ("LS growth", Packer(max_seconds=limit_s, growth_max_seconds=limit_s), 0.85),
+    ]
+    if fire:
+        runs.append(("FIRE+reloc", Packer(max_seconds=limit_s, growth_above=0.85), 0.84))
+    for label, packer, c in runs:
         for seed in range(1, seeds + 1):
-            res = timed(Packer(relocate_tries=tries, max_seconds=limit_s), 10.0, 4.0, 0.84, seed)
-            text = res if isinstance(res, str) else f"settled in {res[0]:.2f} s"
-            print(f"{label:>11} seed {seed}: {text}")
+            res = timed(packer, 10.0, 4.0, c, seed)
+            text = res if isinstance(res, str) else f"C = {res[1]:.5f} in {res[0]:.2f} s"
+            print(f"{label:>11} C = {c:.2f} seed {seed}: {text}")
 
 
 def growth_ceiling(
@@ -87,7 +94,7 @@ def growth_ceiling(
     """Event-driven Lubachevsky-Stillinger growth (floeflow.ice.kernels.growth) towards C on
     10 m x 4 m between walls, from a pack field at C = 0.7 (radii scaled down), in chunks of 1e6
     events (each restarts at ds/dt = rate) until C is reached or a chunk adds less than 1e-4 to
-    C (jammed). pack does not use it (docs/fields.md, Limits)."""
+    C (jammed). pack uses it above C = 0.80 (`floeflow.ice.generators.growth`)."""
     kind = "thermostat" if thermostat else "no thermostat"
     print(
         f"\n== LS growth towards C = {c}, 10 m x 4 m, walls, ds/dt = {rate:g} ({kind}), "
@@ -227,6 +234,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full", action="store_true", help="60 s limits, route of 500 m")
     parser.add_argument("--growth", action="store_true", help="only the LS growth runs")
+    parser.add_argument("--pack", action="store_true", help="only pack at C = 0.84 and 0.85")
     args = parser.parse_args()
     if args.growth:
         growth_ceiling(6, rate=1e-3)
@@ -234,8 +242,11 @@ def main() -> None:
         return
     limit = 60.0 if args.full else 15.0
     warm_up()
+    if args.pack:
+        pack_at_limit(3, 600.0, fire=False)
+        return
     methods_table(limit)
-    pack_at_limit(3, 2.0 * limit)
+    pack_at_limit(3, 600.0)
     pack_scaling((1_000, 10_000, 100_000))
     route_timing(500.0 if args.full else 200.0)
 

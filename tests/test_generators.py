@@ -41,10 +41,11 @@ def test_pack_exact_on_paper_domain(c: float, boundary: str) -> None:
     assert stats.chisquare(counts, f.n_floes * fsd.number_fractions).pvalue > 0.01
 
 
-def test_pack_reaches_its_limit_084_on_paper_domain() -> None:
-    # plain FIRE (relocate_tries=0) jams near C = 0.833 here; relocation moves settle at 0.84
+def test_pack_reaches_084_on_paper_domain() -> None:
+    # plain FIRE (relocate_tries=0) jams near C = 0.833 here; pack grows the floes from a FIRE
+    # packing at C = 0.7 (LS growth, 3 s); its limit 0.85 takes about a minute (benchmark)
     fsd = guo2018()
-    assert make_placer("pack", 0.84).max_concentration == 0.84
+    assert make_placer("pack", 0.85).max_concentration == 0.85
     f = generate_field(length_m=10.0, width_m=4.0, concentration=0.84, method="pack", seed=3)
     assert_valid(f, 0.84, fsd)
     counts = np.array([np.sum(np.isclose(f.diameter_m, d)) for d in fsd.diameters_m])
@@ -147,7 +148,7 @@ def test_cell_list_check_agrees_with_all_pairs() -> None:
 def test_auto_is_pack_and_refuses_unreachable_concentration() -> None:
     assert isinstance(make_placer("auto", 0.7), Packer)
     assert isinstance(make_placer("random", 0.5), RandomDrop)
-    for method, c in (("random", 0.7), ("genetic", 0.8), ("pack", 0.9), ("auto", 0.9)):
+    for method, c in (("random", 0.7), ("genetic", 0.8), ("pack", 0.86), ("auto", 0.9)):
         with pytest.raises(FloeflowError, match="above what method"):
             make_placer(method, c)
 
@@ -171,11 +172,12 @@ def test_bad_input_is_a_clear_error(kw: dict[str, object], match: str) -> None:
 
 
 def test_jammed_pack_gives_up_with_a_clear_error() -> None:
+    # FIRE alone (no growth path below C = 0.85 here) with too few steps for C = 0.82
     with pytest.raises(FloeflowError, match="jammed"):
         generate_field(
             length_m=3.0,
             width_m=2.0,
             concentration=0.82,
-            method=Packer(max_steps=200),
+            method=Packer(max_steps=200, growth_above=0.85),
             fsd=FloeSizeDistribution(np.array([0.2]), np.array([1.0])),
         )

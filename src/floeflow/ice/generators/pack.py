@@ -3,6 +3,7 @@ relocation moves."""
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
 
@@ -12,14 +13,16 @@ from numpy.typing import NDArray
 from floeflow.errors import FloeflowError
 from floeflow.ice.domain import Domain
 from floeflow.ice.generators.base import Progress, new_seed, x_mode_of
-from floeflow.ice.kernels.cells import X_CENTRE, count_violations
+from floeflow.ice.generators.growth import FAST_LADDER, SLOW_LADDER, grow_to_full_size
+from floeflow.ice.kernels.cells import X_CENTRE, X_PERIODIC, count_violations
 from floeflow.ice.kernels.relax import fire_relax
 from floeflow.ice.kernels.relocate import relocate_overlapping
 
-PACK_MAX_CONCENTRATION = 0.84
-"""Highest C `Packer` accepts. On 10 m x 4 m with the Guo 2018 FSD between walls, plain FIRE
-from a random drop jams at C = 0.833-0.835 (decompression protocol, 2 seeds); with relocation
-moves C = 0.84 settled for every seed tried (see docs/fields.md), C = 0.845 and 0.85 for none."""
+PACK_MAX_CONCENTRATION = 0.85
+"""Highest C `Packer` accepts. On 10 m x 4 m with the Guo 2018 FSD between walls, FIRE with
+relocation settles C = 0.84 (slowly, 3-43 s) but not 0.845; thermostatted Lubachevsky-Stillinger
+growth at ds/dt = 1e-4, or 5e-5 where that jams, reaches 0.85 for every seed tried (1-5; see
+docs/fields.md)."""
 
 FIRE_START = (0.05, 0.1, 0.0, 0.3)
 """FIRE state at rest: [dt, alpha, n_positive, dt_max] (dimensionless time)."""
@@ -28,7 +31,9 @@ FIRE_START = (0.05, 0.1, 0.0, 0.3)
 @dataclass(frozen=True, kw_only=True)
 class Packer:
     """Random placement, then soft-disk overlap relaxation (FIRE energy minimisation) with
-    relocation moves.
+    relocation moves; above C = ``growth_above``, FIRE packs the floes at radii scaled down to
+    C = ``growth_start`` and event-driven hard-disk Lubachevsky-Stillinger growth
+    (`floeflow.ice.generators.growth`) grows them to their exact radii.
 
     Floes are dropped uniformly at random at full size; the energy sum(delta^2)/2 of all overlap
     depths delta (pairs and walls) is minimised with FIRE (Bitzek et al. 2006) on a cell list, for
@@ -47,19 +52,35 @@ class Packer:
     max_steps : int
         FIRE steps before giving up (FloeflowError), default 200000.
     max_seconds : float
-        Wall-time limit, default 120 s.
+        Wall-time limit of the relaxation, default 120 s.
+    growth_max_seconds : float
+        Wall-time limit of the growth, default 600 s (C = 0.85 on 10 m x 4 m took 44-246 s for
+        seeds 1-5 on a shared core).
     relocate_tries : int
         Random spots each overlapping floe tries per relocation sweep, default 200; 0 turns
         relocation off (plain FIRE).
     chunk_steps : int
         FIRE steps between relocation sweeps (and progress reports), default 500.
+    growth_above : float
+        C above which `place` grows the floes from a FIRE packing (LS growth), default 0.80
+        (FIRE alone takes under 0.4 s up to there on 10 m x 4 m, and 3-43 s at 0.84).
+    growth_start : float
+        C of the scaled-down FIRE packing that growth starts from, default 0.7.
+    slow_growth_above : float
+        C above which growth is thermostatted and slow (ds/dt = 1e-4, about 60-75 s for
+        C = 0.85 on 10 m x 4 m) instead of plain and fast (ds/dt = 6e-3, 3-4 s for 0.84),
+        default 0.84.
     """
 
     margin: float = 2e-4
     max_steps: int = 200_000
     max_seconds: float = 120.0
+    growth_max_seconds: float = 600.0
     relocate_tries: int = 200
     chunk_steps: int = 500
+    growth_above: float = 0.80
+    growth_start: float = 0.70
+    slow_growth_above: float = 0.84
     name: str = "pack"
 
     @property
@@ -73,16 +94,43 @@ class Packer:
         rng: np.random.Generator,
         progress: Progress | None = None,
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        return self.relax(
-            radius_m,
-            x_lo=domain.x_min_m,
-            x_hi=domain.x_max_m,
-            y_lo=domain.y_min_m,
-            y_hi=domain.y_max_m,
-            x_mode=x_mode_of(domain),
-            rng=rng,
+        r = np.ascontiguousarray(radius_m, dtype=np.float64)
+        mode = x_mode_of(domain)
+        box = (domain.x_min_m, domain.x_max_m, domain.y_min_m, domain.y_max_m)
+        # the floe list's C, up to half a floe of the requested one: round to the thresholds
+        c = float(np.sum(np.pi * r**2)) / domain.area_m2
+        c_req = round(c, 3)
+        # the growth kernel's periodic cell grid needs 3 cells of 2 max(r) along x
+        grid_ok = mode != X_PERIODIC or domain.length_m >= 6.0 * float(r.max()) * 1.01
+        if c_req <= self.growth_above or not grid_ok:
+            x, y = self.relax(
+                r, x_lo=box[0], x_hi=box[1], y_lo=box[2], y_hi=box[3], x_mode=mode, rng=rng,
+                progress=progress,
+            )  # fmt: skip
+            return x, y
+        s0 = math.sqrt(self.growth_start / c)
+        x0, y0 = self.relax(
+            r * s0, x_lo=box[0], x_hi=box[1], y_lo=box[2], y_hi=box[3], x_mode=mode, rng=rng,
             progress=progress,
+        )  # fmt: skip
+        ladder = FAST_LADDER if c_req <= self.slow_growth_above else SLOW_LADDER
+        x, y = grow_to_full_size(
+            x0,
+            y0,
+            r,
+            s0,
+            c,
+            box,
+            mode == X_PERIODIC,
+            ladder,
+            rng,
+            self.growth_max_seconds,
+            progress,
         )
+        n_pair, n_bound = count_violations(x, y, r, *box, mode, 2.0 * float(r.max()) * 1.001)
+        if n_pair or n_bound:  # pragma: no cover - guarded by the growth past s = 1
+            raise RuntimeError(f"pack left {n_pair} overlaps and {n_bound} boundary violations")
+        return x, y
 
     def relax(
         self,
