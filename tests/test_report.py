@@ -163,3 +163,11 @@ def test_report_of_a_study_where_every_point_failed(tmp_path: Path) -> None:
     html = write_report(tmp_path).read_text()
     assert "No finished point" in html and "No figure applies" in html
     assert "told to fail at Fr = 0.12" in html
+
+
+def test_a_run_that_drops_many_floes_at_the_inlet_warns_of_a_short_window() -> None:
+    from floeflow.run.report import dropped_floes_note
+
+    assert dropped_floes_note({"n_floes_dropped": 20, "n_floes_total": 3000}) == ""
+    note = dropped_floes_note({"n_floes_dropped": 300, "n_floes_total": 3000})
+    assert "10.0 %" in note and "window.ahead" in note

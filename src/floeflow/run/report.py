@@ -35,4 +35,25 @@ def print_summary(summary: dict[str, Any], out_dir: Path) -> None:
     ]
     for row in rows:
         table.add_row(*row)
-    Console().print(table)
+    console = Console()
+    console.print(table)
+    note = dropped_floes_note(summary)
+    if note:
+        console.print(f"[yellow]note:[/] {note}")
+
+
+DROPPED_NOTE_FRACTION = 0.02
+"""Share of the streamed floes dropped at the inlet above which a run warns of a short window."""
+
+
+def dropped_floes_note(summary: dict[str, Any]) -> str:
+    """A warning when many route floes found no room at the inlet, else ``""``."""
+    dropped = int(summary.get("n_floes_dropped", 0))
+    total = int(summary.get("n_floes_total", 0))
+    if total <= 0 or dropped <= DROPPED_NOTE_FRACTION * total:
+        return ""
+    return (
+        f"{dropped} route floes ({100.0 * dropped / total:.1f} % of {total} streamed) found no "
+        "room at the inlet: the ice the bow disturbs reaches it, which lowers R_ice; "
+        "lengthen window.ahead (e.g. --set window.ahead=3) and compare."
+    )
