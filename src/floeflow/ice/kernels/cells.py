@@ -153,3 +153,17 @@ def random_spot(ri, x_lo, x_hi, y_lo, y_hi, x_mode):  # type: ignore[no-untyped-
             qx = x_lo
     qy = y_lo + ri + np.random.random() * (y_hi - y_lo - 2.0 * ri)
     return qx, qy
+
+
+@njit(cache=True)
+def move_item(i, old, new, items, count, slot):  # type: ignore[no-untyped-def]
+    """Move item ``i`` from cell ``old`` to cell ``new`` of a fixed-capacity cell table:
+    ``items[c, :count[c]]`` are the items of cell c and ``slot[i]`` is i's place in its row (the
+    last item of ``old`` fills the hole)."""
+    last = items[old, count[old] - 1]
+    items[old, slot[i]] = last
+    slot[last] = slot[i]
+    count[old] -= 1
+    items[new, count[new]] = i
+    slot[i] = count[new]
+    count[new] += 1

@@ -30,6 +30,8 @@ import math
 import numpy as np
 from numba import njit
 
+from floeflow.ice.kernels.cells import move_item
+
 EV_PAIR = 0
 EV_WALL_X_LO = 1
 EV_WALL_X_HI = 2
@@ -203,14 +205,7 @@ def _predict(  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _cell_move(i, c_new, dcx, dcy, ncy, cell_items, cell_count, slot):  # type: ignore[no-untyped-def]
-    c_old = dcx[i] * ncy + dcy[i]
-    last = cell_items[c_old, cell_count[c_old] - 1]
-    cell_items[c_old, slot[i]] = last
-    slot[last] = slot[i]
-    cell_count[c_old] -= 1
-    cell_items[c_new, cell_count[c_new]] = i
-    slot[i] = cell_count[c_new]
-    cell_count[c_new] += 1
+    move_item(i, dcx[i] * ncy + dcy[i], c_new, cell_items, cell_count, slot)
     dcx[i] = c_new // ncy
     dcy[i] = c_new % ncy
 

@@ -9,7 +9,14 @@ import math
 import numpy as np
 from numba import njit
 
-from floeflow.ice.kernels.cells import cell_of, grid_shape, min_image, neighbour_cols, random_spot
+from floeflow.ice.kernels.cells import (
+    cell_of,
+    grid_shape,
+    min_image,
+    move_item,
+    neighbour_cols,
+    random_spot,
+)
 
 
 @njit(cache=True)
@@ -131,14 +138,8 @@ def random_drop(  # type: ignore[no-untyped-def]
             if c != old:
                 if count[c] >= cap:
                     return -1, sweep, moved
-                last = items[old, count[old] - 1]
-                items[old, slot[i]] = last
-                slot[last] = slot[i]
-                count[old] -= 1
-                items[c, count[c]] = i
-                slot[i] = count[c]
+                move_item(i, old, c, items, count, slot)
                 home[i] = c
-                count[c] += 1
             x[i] = qx
             y[i] = qy
         if moved == 0:
