@@ -42,8 +42,10 @@ def print_summary(summary: dict[str, Any], out_dir: Path) -> None:
         console.print(f"[yellow]note:[/] {note}")
 
 
-DROPPED_NOTE_FRACTION = 0.02
-"""Share of the streamed floes dropped at the inlet above which a run warns of a short window."""
+DROPPED_NOTE_FRACTION = 0.05
+"""Share of the streamed floes dropped at the inlet above which a run warns of a short window
+(the default case drops 2.5 %, whose R_ice a longer inlet does not change significantly; the
+earlier Lpp / 4 inlet dropped 7.4 % and gave R_ice 40-60 % low)."""
 
 
 def dropped_floes_note(summary: dict[str, Any]) -> str:
