@@ -15,7 +15,7 @@ import argparse
 import json
 from pathlib import Path
 
-from variants import compare_with_baseline, plot_variants, run_variants, window_extents_m
+from variants import compare_with_baseline, plot_variants, run_variants
 
 from floeflow.case import load_case
 from floeflow.run.setup import resolve_case
@@ -24,7 +24,8 @@ from floeflow.run.setup import resolve_case
 def variants(duration_s: float) -> dict[str, list[str]]:
     base = load_case(None, [f"run.duration={duration_s}"])
     setup = resolve_case(base)
-    ahead, behind = window_extents_m(setup)
+    ahead, behind = setup.case.window.ahead, setup.case.window.behind  # resolved [m]
+    assert ahead is not None and behind is not None
     width = base.ice.field_width
     common = [f"run.transient={setup.transient_s}"]
     return {
@@ -35,8 +36,8 @@ def variants(duration_s: float) -> dict[str, list[str]]:
             f"window.behind={2 * behind}",
             f"ice.field_width={2 * width}",
             # the bow meets the ice later by ahead / U: keep the same averaging length
-            f"run.transient={setup.transient_s + ahead / setup.speed_m_s}",
-            f"run.duration={duration_s + ahead / setup.speed_m_s}",
+            f"run.transient={setup.transient_s + setup.bow_entry_s}",
+            f"run.duration={duration_s + setup.bow_entry_s}",
         ],
         "duration x 2": [f"run.duration={2 * duration_s}", *common],
     }

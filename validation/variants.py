@@ -13,14 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from floeflow.case import load_case
-from floeflow.run.setup import RunSetup
 from floeflow.run.simulation import run_case
-
-
-def window_extents_m(setup: RunSetup) -> tuple[float, float]:
-    """(ahead of the bow, behind the stern) [m] of the resolved window."""
-    half = 0.5 * setup.hull.lpp_m
-    return setup.window_x_max_m - half, -half - setup.window_x_min_m
 
 
 def run_variants(

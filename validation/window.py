@@ -17,7 +17,7 @@ import argparse
 import json
 from pathlib import Path
 
-from variants import compare_with_baseline, plot_variants, run_variants, window_extents_m
+from variants import compare_with_baseline, plot_variants, run_variants
 
 from floeflow.case import load_case
 from floeflow.run.setup import resolve_case
@@ -26,13 +26,14 @@ from floeflow.run.setup import resolve_case
 def variants(duration_s: float, seeds: int) -> dict[str, list[str]]:
     base = load_case(None, [f"run.duration={duration_s}"])
     setup = resolve_case(base)
-    ahead, behind = window_extents_m(setup)
+    ahead, behind = setup.case.window.ahead, setup.case.window.behind  # resolved [m]
+    assert ahead is not None and behind is not None
     common = [f"run.seeds={seeds}"]
     same = [f"run.duration={duration_s}", f"run.transient={setup.transient_s}", *common]
 
     def longer_inlet(factor: float) -> list[str]:
         # the bow meets the ice later by the extra inlet length / U: keep the averaging length
-        extra = (factor - 1.0) * ahead / setup.speed_m_s
+        extra = (factor - 1.0) * setup.bow_entry_s
         return [
             f"window.ahead={factor * ahead}",
             f"run.transient={setup.transient_s + extra}",
