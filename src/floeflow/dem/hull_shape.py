@@ -125,6 +125,23 @@ class HullShape:
         object.__setattr__(self, "bin_start", start)
         object.__setattr__(self, "bin_edges", flat)
 
+    @property
+    def kernel_arrays(self) -> tuple[Any, ...]:
+        """The arrays of the DEM kernel's hull argument, in its order (levels, edges, level
+        offsets, bbox, bin x0, bin dx, bin count, bin offsets, bin start, bin edges)."""
+        return (
+            self.levels_m,
+            self.edges,
+            self.level_offsets,
+            self.bbox,
+            self.bin_x0,
+            self.bin_dx,
+            self.bin_count,
+            self.bin_offsets,
+            self.bin_start,
+            self.bin_edges,
+        )
+
     @classmethod
     def from_polygon(cls, vertices: Any) -> HullShape:
         """A wall-sided hull: one section (nv, 2) [m] at z = 0, used at every height."""

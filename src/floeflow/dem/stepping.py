@@ -224,22 +224,7 @@ def advance(
     out = np.zeros(9)
     inv_m = 1.0 / (model.mass_kg + model.added_mass_kg)
     inv_i = 1.0 / model.yaw_inertia_kg_m2
-    hull_arrays = (
-        (
-            hull.levels_m,
-            hull.edges,
-            hull.level_offsets,
-            hull.bbox,
-            hull.bin_x0,
-            hull.bin_dx,
-            hull.bin_count,
-            hull.bin_offsets,
-            hull.bin_start,
-            hull.bin_edges,
-        )
-        if hull is not None
-        else _NO_HULL
-    )
+    hull_arrays = hull.kernel_arrays if hull is not None else _NO_HULL
     pair_i, pair_j, spring, touch = advance_kernel(
         pos,
         yaw,
