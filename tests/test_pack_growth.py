@@ -71,3 +71,11 @@ def test_growth_respects_the_wall_time_limit() -> None:
     x0, y0 = Packer().place(r * s0, Domain(length_m=1.0, width_m=1.0), rng)
     with pytest.raises(FloeflowError, match=r"did not reach C = 0\.8 within max_seconds = 0 s"):
         grow_to_full_size(x0, y0, r, s0, 0.8, (0.0, 1.0, 0.0, 1.0), False, FAST_LADDER, rng, 0.0)
+
+
+@pytest.mark.parametrize(
+    "kwargs", [{"growth_above": 1.2}, {"growth_start": 0.0}, {"growth_max_seconds": -1.0}]
+)
+def test_nonsense_growth_settings_are_refused(kwargs: dict[str, float]) -> None:
+    with pytest.raises(FloeflowError, match=next(iter(kwargs))):
+        Packer(**kwargs)

@@ -83,6 +83,18 @@ class Packer:
     slow_growth_above: float = 0.84
     name: str = "pack"
 
+    def __post_init__(self) -> None:
+        for name in ("growth_above", "growth_start", "slow_growth_above"):
+            value = getattr(self, name)
+            if not 0.0 < value < 1.0:
+                raise FloeflowError(
+                    f"Packer {name} must be a concentration in (0, 1), got {value}."
+                )
+        if not self.growth_max_seconds > 0.0:
+            raise FloeflowError(
+                f"Packer growth_max_seconds must be > 0 s, got {self.growth_max_seconds}."
+            )
+
     @property
     def max_concentration(self) -> float:
         return PACK_MAX_CONCENTRATION
@@ -102,7 +114,8 @@ class Packer:
         c_req = round(c, 3)
         # the growth kernel's periodic cell grid needs 3 cells of 2 max(r) along x
         grid_ok = mode != X_PERIODIC or domain.length_m >= 6.0 * float(r.max()) * 1.01
-        if c_req <= self.growth_above or not grid_ok:
+        # growth starts below the target: at or under growth_start FIRE alone does the packing
+        if c_req <= self.growth_above or c <= self.growth_start or not grid_ok:
             x, y = self.relax(
                 r, x_lo=box[0], x_hi=box[1], y_lo=box[2], y_hi=box[3], x_mode=mode, rng=rng,
                 progress=progress,
