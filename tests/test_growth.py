@@ -60,8 +60,9 @@ def test_wall_bounce_of_a_growing_disk() -> None:
     vx, vy = np.array([0.0]), np.array([-1.0])
     r, m = np.array([0.2]), np.array([1.0])
     st, s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, m, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, False, 1, NO_RESCALE, False, 0.0, 1
-    )
+        x, y, vx, vy, r, 0 * r, m, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, False, 1, NO_RESCALE, False,
+        0.0, 1,
+    )  # fmt: skip
     tau = 0.05 / 1.02
     assert st == GROWTH_MAX_EVENTS and n_ev == 1 and n_coll == 0
     assert s == pytest.approx(1.0 + 0.1 * tau, rel=1e-14)
@@ -77,13 +78,47 @@ def test_head_on_collision_of_growing_disks() -> None:
     vx, vy = np.array([1.0, -1.0]), np.zeros(2)
     r, m = np.array([0.2, 0.2]), np.ones(2)
     _st, _s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, False, 0.0, 1
-    )
+        x, y, vx, vy, r, 0 * r, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, False,
+        0.0, 1,
+    )  # fmt: skip
     tau = 0.4 / 2.02
     assert n_ev == 1 and n_coll == 1
     assert x.tolist() == pytest.approx([0.6 + tau, 1.4 - tau], rel=1e-14)
     assert vx.tolist() == pytest.approx([-1.02, 1.02], rel=1e-14)
     assert vy.tolist() == [0.0, 0.0]
+
+
+def test_head_on_collision_with_fixed_radius_parts() -> None:
+    # radius r0 + r s: r0 = 0.1 fixed, r = 0.1 growing at ds/dt = 0.05 from s = 1 (radius 0.2):
+    # contact when 0.8 - 2 tau = 0.2 + 0.2 (1 + 0.05 tau), tau = 0.4 / 2.01; only the growing
+    # parts push, u_n = 2 -> 2 + 2 (0.1 + 0.1) 0.05 = 2.02
+    x, y = np.array([0.6, 1.4]), np.array([0.5, 0.5])
+    vx, vy = np.array([1.0, -1.0]), np.zeros(2)
+    r, r0, m = np.array([0.1, 0.1]), np.array([0.1, 0.1]), np.ones(2)
+    _st, _s, n_ev, n_coll, _ = grow_disks(
+        x, y, vx, vy, r, r0, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, False,
+        0.0, 1,
+    )  # fmt: skip
+    tau = 0.4 / 2.01
+    assert n_ev == 1 and n_coll == 1
+    assert x.tolist() == pytest.approx([0.6 + tau, 1.4 - tau], rel=1e-14)
+    assert vx.tolist() == pytest.approx([-1.01, 1.01], rel=1e-14)
+
+
+def test_fixed_and_growing_disks_grow_to_their_own_radii() -> None:
+    # half the disks at full size (r0 = radius, r = 0), half grown from half size (r0 = 0):
+    # at s = 1 every disk has its full radius and nothing overlaps
+    x, y, vx, vy, rad, m = random_disks(60, 2.5, 1.2, False, 7)
+    grow = np.arange(rad.size) % 2 == 0
+    r = np.where(grow, rad, 0.0)
+    r0 = np.where(grow, 0.0, rad)
+    st, s, *_ = grow_disks(
+        x, y, vx, vy, r, r0, m, 0.5, 1.0 + 1e-7, 0.05, 0.0, 2.5, 0.0, 1.2, False, 2_000_000,
+        2000, True, 1.0, 3,
+    )  # fmt: skip
+    assert st == GROWTH_DONE and s == pytest.approx(1.0 + 1e-7)
+    assert brute_pairs(x, y, rad, 0.0) == 0
+    assert np.all((y - rad >= 0.0) & (y + rad <= 1.2) & (x - rad >= 0.0) & (x + rad <= 2.5))
 
 
 def random_disks(n: int, length: float, width: float, periodic: bool, seed: int):  # type: ignore[no-untyped-def]
@@ -109,6 +144,7 @@ def test_momentum_and_energy_without_growth_periodic_in_x() -> None:
         vx,
         vy,
         r,
+        0 * r,
         m,
         1.0,
         1.01,
@@ -136,10 +172,10 @@ def test_growth_heats_and_rescaling_holds_the_energy() -> None:
     ke0 = float(np.sum(m * (vx**2 + vy**2)))
     args = (1.0, 1.5, 0.01, 0.0, 3.0, 0.0, 1.5, False, 3000)
     a = [q.copy() for q in (x, y, vx, vy)]
-    grow_disks(*a, r, m, *args, NO_RESCALE, False, 0.0, 1)
+    grow_disks(*a, r, 0 * r, m, *args, NO_RESCALE, False, 0.0, 1)
     assert float(np.sum(m * (a[2] ** 2 + a[3] ** 2))) > 1.1 * ke0  # collisions of growing disks
     b = [q.copy() for q in (x, y, vx, vy)]
-    grow_disks(*b, r, m, *args, 1, False, 0.0, 1)  # rescaled after every event
+    grow_disks(*b, r, 0 * r, m, *args, 1, False, 0.0, 1)  # rescaled after every event
     assert float(np.sum(m * (b[2] ** 2 + b[3] ** 2))) == pytest.approx(ke0, rel=1e-12)
 
 
@@ -156,6 +192,7 @@ def test_no_overlap_after_any_event(periodic: bool) -> None:
             vx,
             vy,
             r,
+            0 * r,
             m,
             s,
             1.25,
@@ -191,6 +228,7 @@ def test_growth_to_the_target_with_hops_is_exact_and_reproducible(thermostat: bo
         res = grow_disks(
             *q,
             r_target,
+            0 * r_target,
             m,
             s0,
             1.0 + 1e-7,

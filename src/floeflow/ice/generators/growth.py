@@ -78,6 +78,7 @@ def grow_to_full_size(
     x_lo, x_hi, y_lo, y_hi = box
     r = np.ascontiguousarray(radius_m, dtype=np.float64)
     mass = (r / r.mean()) ** 2
+    fixed = np.zeros_like(r)
     t0 = time.perf_counter()
     best = 0.0
     for attempt, proto in enumerate(ladder):
@@ -93,7 +94,7 @@ def grow_to_full_size(
         chunk_events = proto.chunk_events_per_floe * r.size
         while True:
             status, s, n_ev, _, _ = grow_disks(
-                x, y, vx, vy, r, mass, s, S_END, proto.growth_rate, x_lo, x_hi, y_lo, y_hi,
+                x, y, vx, vy, r, fixed, mass, s, S_END, proto.growth_rate, x_lo, x_hi, y_lo, y_hi,
                 periodic, chunk_events, RESCALE_EVERY, proto.thermostat, HOP_TRIES,
                 seed + chunk,
             )  # fmt: skip

@@ -12,6 +12,7 @@ from numpy.typing import NDArray
 
 from floeflow.errors import FloeflowError
 from floeflow.ice.domain import Domain
+from floeflow.ice.generators.banded import BAND_SIZE_RATIO, grow_band, size_bands
 from floeflow.ice.generators.base import Progress, new_seed, x_mode_of
 from floeflow.ice.generators.growth import FAST_LADDER, SLOW_LADDER, grow_to_full_size
 from floeflow.ice.kernels.cells import X_CENTRE, X_PERIODIC, count_violations
@@ -26,11 +27,6 @@ docs/fields.md)."""
 
 FIRE_START = (0.05, 0.1, 0.0, 0.3)
 """FIRE state at rest: [dt, alpha, n_positive, dt_max] (dimensionless time)."""
-
-STAGE_SIZE_RATIO = 0.85
-"""Staged placement adds the floes in bands of diameter, largest first; a band holds the floes
-larger than STAGE_SIZE_RATIO times its largest (the seven Guo 2018 classes make six bands:
-the two largest, 39.5 and 33.9 cm, share one)."""
 
 STAGE_TRIES = 1000
 """Random centres each floe of a new band tries; it takes the one of least overlap."""
@@ -87,6 +83,13 @@ class Packer:
         10 m x 4 m, where growth takes 0.95-1.12 s and 3.1-3.8 s.
     staged_max_seconds : float
         Wall-time limit of the staged placement before growth takes over, default 60 s.
+    banded_above : float
+        C above which banded growth is tried before growth of all floes together, default 0.84
+        (1 turns it off; see `banded`): C = 0.85 in 1-3 s CPU on 10 m x 4 m, where growth of
+        all floes takes 44-246 s.
+    banded_max_seconds : float
+        Wall-time limit of the banded growth before growth of all floes takes over, default
+        60 s.
     """
 
     margin: float = 2e-4
@@ -100,6 +103,8 @@ class Packer:
     slow_growth_above: float = 0.84
     staged_up_to: float = 0.84
     staged_max_seconds: float = 60.0
+    banded_above: float = 0.84
+    banded_max_seconds: float = 60.0
     name: str = "pack"
 
     def __post_init__(self) -> None:
@@ -109,13 +114,18 @@ class Packer:
                 raise FloeflowError(
                     f"Packer {name} must be a concentration in (0, 1), got {value}."
                 )
-        for name in ("growth_max_seconds", "staged_max_seconds"):
+        for name in ("growth_max_seconds", "staged_max_seconds", "banded_max_seconds"):
             if not getattr(self, name) > 0.0:
                 raise FloeflowError(f"Packer {name} must be > 0 s, got {getattr(self, name)}.")
         if not 0.0 <= self.staged_up_to < 1.0:
             raise FloeflowError(
                 f"Packer staged_up_to must be a concentration in [0, 1) (0: off), got "
                 f"{self.staged_up_to}."
+            )
+        if not 0.0 < self.banded_above <= 1.0:
+            raise FloeflowError(
+                f"Packer banded_above must be a concentration in (0, 1] (1: off), got "
+                f"{self.banded_above}."
             )
 
     @property
@@ -139,6 +149,12 @@ class Packer:
         grid_ok = mode != X_PERIODIC or domain.length_m >= 6.0 * float(r.max()) * 1.01
         # growth starts below the target: at or under growth_start FIRE alone does the packing
         fire_only = c_req <= self.growth_above or c <= self.growth_start
+        if not fire_only and c_req > self.banded_above and grid_ok:
+            try:
+                return self.banded(r, domain, rng, progress)
+            except FloeflowError as err:
+                if progress is not None:
+                    progress(f"{err} Growing all floes together instead.")
         if not fire_only and c_req <= self.staged_up_to:
             try:
                 return self.staged(r, domain, rng, progress)
@@ -200,8 +216,7 @@ class Packer:
         cell = 2.0 * float(rs[0]) * (1.0 + self.margin)
         t0 = time.perf_counter()
         placed = 0
-        while placed < n:
-            end = placed + int(np.sum(rs[placed:] > STAGE_SIZE_RATIO * rs[placed]))
+        for end in size_bands(rs, BAND_SIZE_RATIO):
             left = self.staged_max_seconds - (time.perf_counter() - t0)
             if left <= 0.0:
                 raise FloeflowError(
@@ -218,6 +233,66 @@ class Packer:
                 rng=rng, start=(x[:end], y[:end]), progress=progress,
             )  # fmt: skip
             placed = end
+        out_x = np.empty(n)
+        out_y = np.empty(n)
+        out_x[order] = x
+        out_y[order] = y
+        return out_x, out_y
+
+    def banded(
+        self,
+        radius_m: NDArray[np.float64],
+        domain: Domain,
+        rng: np.random.Generator,
+        progress: Progress | None = None,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Banded growth (`floeflow.ice.generators.banded`): the band of the largest floes is
+        placed by FIRE with relocation, then each smaller band is inserted (full size where it
+        fits, else at half size) and grown to full size while the floes placed before it move.
+        Raises FloeflowError when a band jams or ``banded_max_seconds`` runs out. Returns the
+        centres (x, y) [m], in the order of ``radius_m``.
+        """
+        r = np.ascontiguousarray(radius_m, dtype=np.float64)
+        n = r.size
+        mode = x_mode_of(domain)
+        box = (domain.x_min_m, domain.x_max_m, domain.y_min_m, domain.y_max_m)
+        order = np.argsort(-r, kind="stable")
+        rs = r[order]
+        ends = size_bands(rs, BAND_SIZE_RATIO)
+        deadline = time.perf_counter() + self.banded_max_seconds
+        x = np.zeros(n)
+        y = np.zeros(n)
+        r_mean = float(r.mean())
+        for k, end in enumerate(ends):
+            left = deadline - time.perf_counter()
+            if left <= 0.0:
+                raise FloeflowError(
+                    f"pack: banded growth ran out of time (banded_max_seconds = "
+                    f"{self.banded_max_seconds:g} s) before band {k + 1} of {len(ends)}."
+                )
+            if progress is not None:
+                progress(
+                    f"pack: band {k + 1} of {len(ends)}, floes of diameter >= "
+                    f"{2 * rs[end - 1]:.3g} m"
+                )
+            if k == 0:
+                try:
+                    x[:end], y[:end] = replace(self, max_seconds=left).relax(
+                        rs[:end], x_lo=box[0], x_hi=box[1], y_lo=box[2], y_hi=box[3],
+                        x_mode=mode, rng=rng, progress=progress,
+                    )  # fmt: skip
+                except FloeflowError as err:
+                    raise FloeflowError(
+                        f"pack: banded growth could not place its first band ({err})"
+                    ) from err
+            else:
+                grow_band(
+                    x[:end], y[:end], rs[:end], ends[k - 1], box, mode == X_PERIODIC, rng,
+                    deadline, r_mean, progress,
+                )  # fmt: skip
+        n_pair, n_bound = count_violations(x, y, rs, *box, mode, 2.0 * float(rs[0]) * 1.001)
+        if n_pair or n_bound:  # pragma: no cover - guarded by the growth past s = 1
+            raise RuntimeError(f"pack left {n_pair} overlaps and {n_bound} boundary violations")
         out_x = np.empty(n)
         out_y = np.empty(n)
         out_x[order] = x

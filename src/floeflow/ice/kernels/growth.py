@@ -2,11 +2,14 @@
 J. Stat. Phys. 60 561; growing-particle collision rule as in Donev, Torquato & Stillinger 2005,
 J. Comput. Phys. 202 737).
 
-Disk i has radius r_i s(t), the scale s(t) = s_ref + g (t - t_ref) growing linearly in time; disks
-fly ballistically between elastic collisions with each other and with the walls. A pair i, j at
-centre distance vector dr and relative velocity dv touches again after the smallest tau > 0 with
-|dr + dv tau| = (r_i + r_j)(s + g tau): a quadratic a tau^2 + 2 b tau + c = 0 with
-a = dv.dv - ((r_i + r_j) g)^2, b = dr.dv - (r_i + r_j)^2 s g, c = dr.dr - ((r_i + r_j) s)^2.
+Disk i has radius r0_i + r_i s(t): a fixed part r0_i and a growing part r_i s(t), the scale
+s(t) = s_ref + g (t - t_ref) growing linearly in time (r0 = 0 is plain LS growth; r = 0 a disk of
+fixed size among growing ones, as in `floeflow.ice.generators.banded`). Disks fly ballistically
+between elastic collisions with each other and with the walls. A pair i, j at centre distance
+vector dr and relative velocity dv touches again after the smallest tau > 0 with
+|dr + dv tau| = sigma + sigma' tau, sigma = r0_i + r0_j + (r_i + r_j) s, sigma' = (r_i + r_j) g:
+a quadratic a tau^2 + 2 b tau + c = 0 with a = dv.dv - sigma'^2, b = dr.dv - sigma sigma',
+c = dr.dr - sigma^2.
 At contact the normal relative velocity u_n (along the unit vector n from j to i) is reflected
 in the frame of the growing surfaces, u_n -> 2 (r_i + r_j) g - u_n, which heats the system; the
 velocities are rescaled to the starting kinetic energy now and then, either keeping g (a
@@ -14,7 +17,7 @@ thermostat: the growth stays equally fast against the thermal motion) or scaling
 change of time unit only: the growth slows against the heating motion as the pressure rises).
 
 Events: pair collisions, wall collisions and cell crossings on a fixed cell grid of cells at
-least 2 max(r) s_end wide; one pending event per disk (the earliest), held in an indexed binary
+least 2 max(r0 + r s_end) wide; one pending event per disk (the earliest), held in an indexed binary
 heap keyed by event time. A pair event predicted by disk i is stale once its partner has had an
 event since (collision counters); i then predicts anew. Positions are kept lazily: disk i's
 centre at time t is (x_i + vx_i (t - t_i), y_i + vy_i (t - t_i)).
@@ -113,7 +116,7 @@ def heap_update(ev_t, heap, where, i):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _predict(  # type: ignore[no-untyped-def]
-    i, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+    i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
     ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
     ev_t, ev_type, ev_partner, ev_pcount,
 ):  # fmt: skip
@@ -127,23 +130,23 @@ def _predict(  # type: ignore[no-untyped-def]
     # walls
     rate = ri * g - vy[i]
     if rate > 0.0:
-        t = max((yi - ri * s_now - y_lo) / rate, 0.0)
+        t = max((yi - (r0[i] + ri * s_now) - y_lo) / rate, 0.0)
         if t < best:
             best, kind = t, EV_WALL_Y_LO
     rate = ri * g + vy[i]
     if rate > 0.0:
-        t = max((y_hi - yi - ri * s_now) / rate, 0.0)
+        t = max((y_hi - yi - (r0[i] + ri * s_now)) / rate, 0.0)
         if t < best:
             best, kind = t, EV_WALL_Y_HI
     if not periodic:
         rate = ri * g - vx[i]
         if rate > 0.0:
-            t = max((xi - ri * s_now - x_lo) / rate, 0.0)
+            t = max((xi - (r0[i] + ri * s_now) - x_lo) / rate, 0.0)
             if t < best:
                 best, kind = t, EV_WALL_X_LO
         rate = ri * g + vx[i]
         if rate > 0.0:
-            t = max((x_hi - xi - ri * s_now) / rate, 0.0)
+            t = max((x_hi - xi - (r0[i] + ri * s_now)) / rate, 0.0)
             if t < best:
                 best, kind = t, EV_WALL_X_HI
     # cell crossings (none out of the grid through a wall)
@@ -191,10 +194,10 @@ def _predict(  # type: ignore[no-untyped-def]
                 dvx = vx[i] - vx[j]
                 dvy = vy[i] - vy[j]
                 # cannot touch before `best`: closing speed <= |dvx| + |dvy| + sig g (no root)
-                reach = sig * s_now + (abs(dvx) + abs(dvy) + sig * g) * best
+                reach = r0[i] + r0[j] + sig * s_now + (abs(dvx) + abs(dvy) + sig * g) * best
                 if dx * dx + dy * dy > reach * reach:
                     continue
-                t = pair_contact_time(dx, dy, dvx, dvy, sig * s_now, sig * g)
+                t = pair_contact_time(dx, dy, dvx, dvy, r0[i] + r0[j] + sig * s_now, sig * g)
                 if t < best:
                     best, kind, partner = t, EV_PAIR, j
     ev_t[i] = now + best
@@ -212,12 +215,12 @@ def _cell_move(i, c_new, dcx, dcy, ncy, cell_items, cell_count, slot):  # type: 
 
 @njit(cache=True)
 def _fits(  # type: ignore[no-untyped-def]
-    i, skip, ri, xi, yi, cx, cy, now, x, y, vx, vy, tl, r, s_now, x_lo, x_hi, y_lo, y_hi,
+    i, skip, ri, xi, yi, cx, cy, now, x, y, vx, vy, tl, r, r0, s_now, x_lo, x_hi, y_lo, y_hi,
     periodic, ncx, ncy, cell_items, cell_count,
 ):  # fmt: skip
     """Whether disk i at (xi, yi) in cell (cx, cy) with radius ``ri`` s_now overlaps no wall
     and no disk other than ``skip`` (with a relative clearance of 1e-9)."""
-    rs = ri * s_now * (1.0 + 1e-9)
+    rs = (r0[i] + ri * s_now) * (1.0 + 1e-9)
     if yi - rs < y_lo or yi + rs > y_hi:
         return False
     if not periodic and (xi - rs < x_lo or xi + rs > x_hi):
@@ -240,7 +243,7 @@ def _fits(  # type: ignore[no-untyped-def]
                 if periodic:
                     dx -= period * math.floor(dx / period + 0.5)
                 dy = yi - (y[k] + vy[k] * dt)
-                sig = rs + r[k] * s_now * (1.0 + 1e-9)
+                sig = rs + (r0[k] + r[k] * s_now) * (1.0 + 1e-9)
                 if dx * dx + dy * dy <= sig * sig:
                     return False
     return True
@@ -248,20 +251,22 @@ def _fits(  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def grow_disks(  # type: ignore[no-untyped-def]
-    x, y, vx, vy, r, mass, s_start, s_end, growth_rate, x_lo, x_hi, y_lo, y_hi, periodic,
+    x, y, vx, vy, r, r0, mass, s_start, s_end, growth_rate, x_lo, x_hi, y_lo, y_hi, periodic,
     max_events, rescale_every, thermostat, hop_tries, seed,
 ):  # fmt: skip
-    """Grow hard disks of radii ``r`` s from s_start to s_end in place (x, y, vx, vy).
+    """Grow hard disks of radii ``r0`` + ``r`` s from s_start to s_end in place (x, y, vx, vy).
 
     Parameters
     ----------
     x, y : ndarray, shape (n,)
-        Centres [m], non-overlapping at radii r s_start and inside the box (in y, and in x
+        Centres [m], non-overlapping at radii r0 + r s_start and inside the box (in y, and in x
         unless ``periodic``); overwritten with the centres at s_end.
     vx, vy : ndarray, shape (n,)
         Starting velocities [m per time unit]; overwritten with the final ones.
     r : ndarray, shape (n,)
-        Radii at s = 1 [m].
+        Growing part of the radii [m]: r0 + r at s = 1.
+    r0 : ndarray, shape (n,)
+        Fixed part of the radii [m] (zeros for plain LS growth).
     mass : ndarray, shape (n,)
         Disk masses (any unit).
     s_start, s_end : float
@@ -270,7 +275,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
         ds/dt at the start [1 / time unit].
     x_lo, x_hi, y_lo, y_hi : float
         The box [m]; walls in y, and in x unless ``periodic`` (period x_hi - x_lo, then at
-        least 3 cells of 2 max(r) s_end long).
+        least 3 cells of 2 max(r0 + r s_end) long).
     max_events : int
         Give up after this many events.
     rescale_every : int
@@ -295,12 +300,12 @@ def grow_disks(  # type: ignore[no-untyped-def]
         first (the disks are then returned at s_reached, still without overlap).
     """
     n = x.size
-    cell = 2.0 * float(r.max()) * s_end * (1.0 + 1e-9)
+    cell = 2.0 * float(np.max(r0 + r * s_end)) * (1.0 + 1e-9)
     ncx = max(1, int((x_hi - x_lo) / cell))
     ncy = max(1, int((y_hi - y_lo) / cell))
     hx = (x_hi - x_lo) / ncx
     hy = (y_hi - y_lo) / ncy
-    rho = float(r.min()) * s_start
+    rho = float(np.min(r0 + r * s_start))
     cap = int((hx + 2.0 * rho) * (hy + 2.0 * rho) / (math.pi * rho * rho)) + 8
     cap = min(cap, n)
     cell_items = np.empty((ncx * ncy, cap), np.int64)
@@ -335,7 +340,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
     now = 0.0
     for i in range(n):
         _predict(
-            i, now, x, y, vx, vy, tl, r, s_ref, g, x_lo, x_hi, y_lo, y_hi, periodic,
+            i, now, x, y, vx, vy, tl, r, r0, s_ref, g, x_lo, x_hi, y_lo, y_hi, periodic,
             ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
             ev_t, ev_type, ev_partner, ev_pcount,
         )  # fmt: skip
@@ -369,7 +374,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
             tl[i] = now
             s_now = s_ref + g * (now - t_ref)
             _predict(
-                i, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
                 ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                 ev_t, ev_type, ev_partner, ev_pcount,
             )  # fmt: skip
@@ -430,24 +435,24 @@ def grow_disks(  # type: ignore[no-untyped-def]
         elif kind == EV_CELL_Y_LO:
             _cell_move(i, dcx[i] * ncy + dcy[i] - 1, dcx, dcy, ncy, cell_items, cell_count, slot)
         _predict(
-            i, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+            i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
             ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
             ev_t, ev_type, ev_partner, ev_pcount,
         )  # fmt: skip
         heap_update(ev_t, heap, where, i)
         if kind == EV_PAIR:
             _predict(
-                j, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                j, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
                 ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                 ev_t, ev_type, ev_partner, ev_pcount,
             )  # fmt: skip
             heap_update(ev_t, heap, where, j)
         if kind == EV_PAIR:
             hop_credit += hop_tries
-            a = i if r[i] <= r[j] else j
+            a = i if r0[i] + r[i] * s_now <= r0[j] + r[j] * s_now else j
             while hop_credit >= 1.0:
                 hop_credit -= 1.0
-                ra = r[a] * s_now
+                ra = r0[a] + r[a] * s_now
                 if periodic:
                     qx = x_lo + np.random.random() * period
                 else:
@@ -456,7 +461,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
                 qcx = min(max(int((qx - x_lo) / hx), 0), ncx - 1)
                 qcy = min(max(int((qy - y_lo) / hy), 0), ncy - 1)
                 if not _fits(
-                    a, -1, r[a], qx, qy, qcx, qcy, now, x, y, vx, vy, tl, r, s_now,
+                    a, -1, r[a], qx, qy, qcx, qcy, now, x, y, vx, vy, tl, r, r0, s_now,
                     x_lo, x_hi, y_lo, y_hi, periodic, ncx, ncy, cell_items, cell_count,
                 ):  # fmt: skip
                     continue
@@ -468,7 +473,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
                 if qcx * ncy + qcy != dcx[a] * ncy + dcy[a]:
                     _cell_move(a, qcx * ncy + qcy, dcx, dcy, ncy, cell_items, cell_count, slot)
                 _predict(
-                    a, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                    a, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
                     ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                     ev_t, ev_type, ev_partner, ev_pcount,
                 )  # fmt: skip
@@ -493,7 +498,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
                 # the growth rate stays: every trajectory changes, so predict every event anew
                 for k in range(n):
                     _predict(
-                        k, now, x, y, vx, vy, tl, r, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                        k, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
                         ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                         ev_t, ev_type, ev_partner, ev_pcount,
                     )  # fmt: skip

@@ -167,3 +167,72 @@ def insert_at_best_spots(x, y, r, n_placed, x_lo, x_hi, y_lo, y_hi, x_mode, cell
         nxt[i] = head[c]
         head[c] = i
     return free
+
+
+INSERTED_FULL = 0
+INSERTED_SMALL = 1
+NOT_INSERTED = 2
+
+
+@njit(cache=True)
+def _first_free_spot(ri, i, x, y, r, head, nxt, box, x_mode, ncx, ncy, cols, tries):  # type: ignore[no-untyped-def]
+    """The first of ``tries`` uniformly random centres where floe i of radius ``ri`` overlaps
+    nothing: (True, x, y), or (False, 0, 0) when none of them is free."""
+    x_lo, x_hi, y_lo, y_hi = box
+    for _ in range(tries):
+        px, py = random_spot(ri, x_lo, x_hi, y_lo, y_hi, x_mode)
+        if local_energy(px, py, ri, i, x, y, r, head, nxt, box, x_mode, ncx, ncy, cols) == 0.0:
+            return True, px, py
+    return False, 0.0, 0.0
+
+
+@njit(cache=True)
+def insert_full_or_small(  # type: ignore[no-untyped-def]
+    x, y, r_full, r_small, n_placed, x_lo, x_hi, y_lo, y_hi, x_mode, cell_m, tries_full,
+    tries_small, max_full_misses, seed,
+):  # fmt: skip
+    """Insert floes n_placed, n_placed + 1, ... one by one without overlap, in place: each goes
+    to the first of ``tries_full`` uniformly random centres where it fits at radius ``r_full``
+    (given the floes placed before it), or else to the first of ``tries_small`` where it fits at
+    ``r_small``; once ``max_full_misses`` floes found no spot at full size, the rest go straight
+    to the small search. Floes before ``n_placed`` stay where they are, at r_full. ``cell_m`` >=
+    2 max(r_full). The random stream is numba's, seeded with ``seed`` (bit-reproducible).
+
+    Returns ``how``, shape (n - n_placed,): INSERTED_FULL, INSERTED_SMALL or NOT_INSERTED (that
+    floe is left at its given centre and ignored by the floes after it).
+    """
+    np.random.seed(seed)
+    box = (x_lo, x_hi, y_lo, y_hi)
+    ncx, ncy = grid_shape(x_lo, x_hi, y_lo, y_hi, cell_m)
+    head = np.full(ncx * ncy, -1, np.int64)
+    nxt = np.full(x.size, -1, np.int64)
+    cols = np.empty(3, np.int64)
+    r_now = r_full.copy()
+    how = np.full(x.size - n_placed, NOT_INSERTED, np.int64)
+    misses = 0
+    for i in range(x.size):
+        if i >= n_placed:
+            ok = False
+            if misses < max_full_misses:
+                ok, px, py = _first_free_spot(
+                    r_full[i], i, x, y, r_now, head, nxt, box, x_mode, ncx, ncy, cols, tries_full
+                )
+                misses += not ok
+            kind = INSERTED_FULL
+            if not ok:
+                ok, px, py = _first_free_spot(
+                    r_small[i], i, x, y, r_now, head, nxt, box, x_mode, ncx, ncy, cols,
+                    tries_small,
+                )  # fmt: skip
+                kind = INSERTED_SMALL
+                r_now[i] = r_small[i]
+            if not ok:
+                continue
+            x[i] = px
+            y[i] = py
+            how[i - n_placed] = kind
+        cx, cy = cell_of(x[i], y[i], x_lo, x_hi, y_lo, y_hi, ncx, ncy, x_mode)
+        c = cx * ncy + cy
+        nxt[i] = head[c]
+        head[c] = i
+    return how
