@@ -5,10 +5,12 @@ Usage:
     PYTHONPATH=src python benchmarks/fields.py --full     # longer limits for Algorithms I and II
     PYTHONPATH=src python benchmarks/fields.py --growth   # only: how far hard-disk LS growth gets
     PYTHONPATH=src python benchmarks/fields.py --pack     # only: pack at C = 0.84 and 0.85
+    PYTHONPATH=src python benchmarks/fields.py --pack --full  # also LS growth of all at 0.85
 
-Times are wall-clock on one core, after a warm-up call that compiles (or loads from the numba
-cache) every kernel: compile time is excluded. A method is skipped, with the reason printed,
-where C is above what it can reach or where it would take longer than the time limit.
+Times are CPU seconds of this process (one core: the kernels are single-threaded; wall-clock
+on a shared machine drifts with its load), after a warm-up call that compiles (or loads from
+the numba cache) every kernel: compile time is excluded. A method is skipped, with the reason
+printed, where C is above what it can reach or where it would take longer than the time limit.
 """
 
 from __future__ import annotations
@@ -44,15 +46,15 @@ finishes, so pack's speed-up over it is measured there; the issue's domains foll
 def timed(
     placer: Placer, length: float, width: float, c: float, seed: int = 1
 ) -> tuple[float, float, int] | str:
-    """(seconds, achieved C, N) or the reason it failed."""
-    t0 = time.perf_counter()
+    """(CPU seconds, achieved C, N) or the reason it failed."""
+    t0 = time.process_time()
     try:
         f = generate_field(
             length_m=length, width_m=width, concentration=c, method=placer, seed=seed
         )
     except FloeflowError as exc:
-        return f"failed after {time.perf_counter() - t0:.1f} s: {str(exc).split(';')[0]}"
-    dt = time.perf_counter() - t0
+        return f"failed after {time.process_time() - t0:.1f} s: {str(exc).split(';')[0]}"
+    dt = time.process_time() - t0
     n_pair, n_out = violations(f.x_m, f.y_m, f.radius_m, f.domain)
     assert n_pair == 0 and n_out == 0
     return dt, f.concentration, f.n_floes
@@ -63,32 +65,40 @@ def try_pack_beyond(length: float, width: float, c: float, limit_s: float) -> st
     rng = np.random.default_rng(1)
     dom = Domain(length_m=length, width_m=width)
     radius = 0.5 * floe_diameters(guo2018(), domain_area_m2=dom.area_m2, concentration=c, rng=rng)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
+    limits = {"max_seconds": limit_s, "banded_max_seconds": limit_s}
     try:
-        Packer(max_seconds=limit_s).place(radius, dom, rng)
+        Packer(**limits, growth_max_seconds=limit_s).place(radius, dom, rng)
     except FloeflowError as exc:
-        return f"{str(exc).split(':')[0]} in {time.perf_counter() - t0:.1f} s"
-    return f"settled in {time.perf_counter() - t0:.2f} s (this seed)"
+        return f"{str(exc).split(':')[0]} in {time.process_time() - t0:.1f} s"
+    return f"settled in {time.process_time() - t0:.2f} s (this seed)"
 
 
-def pack_at_limit(seeds: int, limit_s: float, fire: bool = True) -> None:
-    """pack at C = 0.84 (staged placement) and 0.85 (LS growth from C = 0.7) on 10 m x 4 m over
-    several seeds, and at 0.84 by LS growth and by FIRE with relocation alone (the path below
-    C = 0.80) for comparison."""
+def pack_at_limit(seeds: int, limit_s: float, fire: bool = True, ls_all: bool = False) -> None:
+    """pack at C = 0.84 (staged placement) and 0.85 (banded growth) on 10 m x 4 m over several
+    seeds, and at 0.84 by LS growth of all floes and by FIRE with relocation alone (the path
+    below C = 0.80), and (``ls_all``, 1-4 min a seed) at 0.85 by LS growth of all floes from
+    C = 0.7 (the fallback of banded growth) for comparison; then banded growth at 0.85 on
+    100 m x 10 m (one seed)."""
     print(f"\n== pack at C = 0.84 and 0.85, 10 m x 4 m, seeds 1-{seeds} (limit {limit_s:g} s) ==")
     limits = {"max_seconds": limit_s, "growth_max_seconds": limit_s}
-    runs: list[tuple[str, Packer, float]] = [
-        ("staged", Packer(**limits), 0.84),
-        ("LS growth", Packer(**limits, staged_up_to=0.0), 0.84),
-        ("LS growth", Packer(**limits), 0.85),
+    runs: list[tuple[str, Packer, float, int]] = [
+        ("staged", Packer(**limits), 0.84, seeds),
+        ("LS growth", Packer(**limits, staged_up_to=0.0), 0.84, seeds),
+        ("banded", Packer(**limits), 0.85, 3 * seeds),
     ]
+    if ls_all:
+        runs.append(("LS growth", Packer(**limits, banded_above=1.0), 0.85, seeds))
     if fire:
-        runs.append(("FIRE+reloc", Packer(max_seconds=limit_s, growth_above=0.85), 0.84))
-    for label, packer, c in runs:
-        for seed in range(1, seeds + 1):
+        runs.append(("FIRE+reloc", Packer(max_seconds=limit_s, growth_above=0.85), 0.84, seeds))
+    for label, packer, c, n_seeds in runs:
+        for seed in range(1, n_seeds + 1):
             res = timed(packer, 10.0, 4.0, c, seed)
             text = res if isinstance(res, str) else f"C = {res[1]:.5f} in {res[0]:.2f} s"
             print(f"{label:>11} C = {c:.2f} seed {seed}: {text}")
+    res = timed(Packer(), 100.0, 10.0, 0.85)
+    text = res if isinstance(res, str) else f"C = {res[1]:.5f}, {res[2]} floes in {res[0]:.1f} s"
+    print(f"{'banded':>11} C = 0.85, 100 m x 10 m, seed 1: {text}")
 
 
 def growth_ceiling(
@@ -112,7 +122,7 @@ def growth_ceiling(
         rng = np.random.default_rng(seed)
         dom = Domain(length_m=10.0, width_m=4.0)
         r = 0.5 * floe_diameters(guo2018(), domain_area_m2=dom.area_m2, concentration=c, rng=rng)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         s = float(np.sqrt(0.7 / c))
         x, y = Packer().place(r * s, dom, rng)
         mass = (r / r.mean()) ** 2
@@ -130,7 +140,7 @@ def growth_ceiling(
             trace.append(f"{c * min(s, 1.0) ** 2:.4f}")
             if status == GROWTH_DONE or c * (s**2 - before**2) < 1e-4:
                 break
-        dt = time.perf_counter() - t0
+        dt = time.process_time() - t0
         n_pair, n_out = violations(x, y, r * min(s, 1.0) * (1.0 - 1e-9), dom)
         assert n_pair == 0 and n_out == 0
         what = "reached" if s >= 1.0 else "jammed at"
@@ -141,14 +151,16 @@ def growth_ceiling(
 
 
 def warm_up() -> None:
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     generate_field(length_m=2.0, width_m=2.0, concentration=0.3, method="pack")
     generate_field(length_m=2.0, width_m=2.0, concentration=0.3, method="random")
     generate_field(
         length_m=1.0, width_m=1.0, concentration=0.3, method=GeneticAlgorithm(m0=20, m1=10, m2=2)
     )
     IceRoute(width_m=2.0, concentration=0.3, chunk_length_m=2.0).floes_between(0.0, 3.0)
-    dt = time.perf_counter() - t0
+    for packer in (Packer(banded_above=0.5), Packer(staged_up_to=0.0, growth_above=0.5)):
+        generate_field(length_m=2.0, width_m=2.0, concentration=0.6, method=packer)
+    dt = time.process_time() - t0
     print(f"warm-up (numba compile or cache load, excluded below): {dt:.1f} s")
 
 
@@ -219,14 +231,14 @@ def pack_scaling(sizes: tuple[int, ...]) -> None:
 def route_timing(length_m: float) -> None:
     print(f"\n== IceRoute (width 4 m, C = 0.7, chunks of 10 m), {length_m:g} m ==")
     route = IceRoute(width_m=4.0, concentration=0.7, seed=1)
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     n = 0
     for a in np.arange(0.0, length_m, 5.0):
         n += route.floes_between(float(a), float(a) + 5.0).n_floes
-    dt = time.perf_counter() - t0
-    t1 = time.perf_counter()
+    dt = time.process_time() - t0
+    t1 = time.process_time()
     route.floes_between(0.0, length_m)
-    again = time.perf_counter() - t1
+    again = time.process_time() - t1
     print(
         f"{n} floes streamed in 5 m windows: {dt:.2f} s ({1e3 * dt / (length_m / 10):.0f} ms per "
         f"10 m chunk); the whole route again from the cache: {1e3 * again:.1f} ms"
@@ -246,7 +258,7 @@ def main() -> None:
     limit = 60.0 if args.full else 15.0
     warm_up()
     if args.pack:
-        pack_at_limit(3, 600.0, fire=False)
+        pack_at_limit(3, 600.0, fire=False, ls_all=args.full)
         return
     methods_table(limit)
     pack_at_limit(3, 600.0)

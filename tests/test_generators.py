@@ -43,7 +43,7 @@ def test_pack_exact_on_paper_domain(c: float, boundary: str) -> None:
 
 def test_pack_reaches_084_on_paper_domain() -> None:
     # plain FIRE (relocate_tries=0) jams near C = 0.833 here; pack places the floes in bands of
-    # size, largest first (staged, about 0.5 s); its limit 0.85 takes about a minute (benchmark)
+    # size, largest first (staged, about 0.5 s); its limit 0.85 by banded growth (test_pack_banded)
     fsd = guo2018()
     assert make_placer("pack", 0.85).max_concentration == 0.85
     f = generate_field(length_m=10.0, width_m=4.0, concentration=0.84, method="pack", seed=3)

@@ -57,6 +57,11 @@ of kinetic energy 1 moves one mean radius per time unit). With the Guo FSD at C 
 ds/dt = 0.1 jams the 11.3 cm band for 4 seeds of 12 and 0.05 for 1 of 5, 0.03 for none of 25,
 in 0.55-0.78e6 events; 0.01 needs about 1.5e6."""
 
+RESCALE_EVERY_PER_FLOE = 2.5
+"""Events per floe between the thermostat's velocity rescalings (at least RESCALE_EVERY): each
+rescaling predicts every floe's next event anew, so a fixed interval would cost O(n) per event
+(100 m x 10 m at C = 0.85: 13 us per event with RESCALE_EVERY, 20,000 floes)."""
+
 CHUNK_EVENTS_PER_FLOE = 200
 """Events per floe between progress reports, time and jam checks."""
 
@@ -121,6 +126,7 @@ def grow_band(
     r0 = np.where(fixed, full, 0.0)
     r_grow = np.where(fixed, 0.0, radius_m)
     mass = (radius_m / r_mean_m) ** 2
+    rescale_every = max(RESCALE_EVERY, int(RESCALE_EVERY_PER_FLOE * n))
     x_in, y_in = xs, ys
     best_c = 0.0
     for rate in BAND_RATES:
@@ -137,7 +143,7 @@ def grow_band(
         while True:
             status, s, n_ev, _, _ = grow_disks(
                 xs, ys, vx, vy, r_grow, r0, mass, s, S_END, rate, x_lo, x_hi, y_lo, y_hi,
-                periodic, CHUNK_EVENTS_PER_FLOE * n, RESCALE_EVERY, True, HOP_TRIES, seed + chunk,
+                periodic, CHUNK_EVENTS_PER_FLOE * n, rescale_every, True, HOP_TRIES, seed + chunk,
             )  # fmt: skip
             chunk += 1
             events += int(n_ev)

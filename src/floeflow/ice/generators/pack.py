@@ -20,10 +20,14 @@ from floeflow.ice.kernels.relax import fire_relax
 from floeflow.ice.kernels.relocate import insert_at_best_spots, relocate_overlapping
 
 PACK_MAX_CONCENTRATION = 0.85
-"""Highest C `Packer` accepts. On 10 m x 4 m with the Guo 2018 FSD between walls, FIRE with
-relocation settles C = 0.84 (slowly, 3-43 s) but not 0.845; thermostatted Lubachevsky-Stillinger
-growth at ds/dt = 1e-4, or 5e-5 where that jams, reaches 0.85 for every seed tried (1-5; see
-docs/fields.md)."""
+"""Highest C `Packer` accepts. On 10 m x 4 m with the Guo 2018 FSD between walls, banded growth
+reaches C = 0.85 for every seed tried (30 seeds, 2.1-3.0 s CPU each, and 5 periodic in x) and
+0.855 for 2 of 3; at 0.86 it jams near 0.854 (docs/fields.md). Thermostatted
+Lubachevsky-Stillinger growth of all floes together, the fallback, also reaches 0.85 (44-246 s)."""
+
+BANDED_SECONDS_PER_FLOE = 0.03
+"""Default wall-time allowance of banded growth per floe [s] (at least 60 s in all): it takes
+about 2.7 ms CPU per floe on one core, linear in the number of floes."""
 
 FIRE_START = (0.05, 0.1, 0.0, 0.3)
 """FIRE state at rest: [dt, alpha, n_positive, dt_max] (dimensionless time)."""
@@ -37,10 +41,12 @@ class Packer:
     """Random placement, then soft-disk overlap relaxation (FIRE energy minimisation) with
     relocation moves; above C = ``growth_above``, FIRE packs the floes at radii scaled down to
     C = ``growth_start`` and event-driven hard-disk Lubachevsky-Stillinger growth
-    (`floeflow.ice.generators.growth`) grows them to their exact radii. Between growth_above
-    and ``staged_up_to`` a staged placement is tried first (see `staged`): the floes go in by
-    bands of size, largest first, each band into the best of random spots and relaxed with the
-    bands before it; if that jams, the growth does the packing.
+    (`floeflow.ice.generators.growth`) grows them to their exact radii. Two faster protocols
+    are tried first, both by bands of size, largest first: between growth_above and
+    ``staged_up_to`` a staged placement (see `staged`: each band into the best of random spots,
+    relaxed by FIRE with the bands before it), and above ``banded_above`` banded growth (see
+    `banded`: each band inserted at half size where it does not fit whole and grown by LS while
+    the bands before it move); if they jam, the growth of all floes does the packing.
 
     Floes are dropped uniformly at random at full size; the energy sum(delta^2)/2 of all overlap
     depths delta (pairs and walls) is minimised with FIRE (Bitzek et al. 2006) on a cell list, for
@@ -61,8 +67,8 @@ class Packer:
     max_seconds : float
         Wall-time limit of the relaxation, default 120 s.
     growth_max_seconds : float
-        Wall-time limit of the growth, default 600 s (C = 0.85 on 10 m x 4 m took 44-246 s for
-        seeds 1-5 on a shared core).
+        Wall-time limit of the growth of all floes, default 600 s (C = 0.85 on 10 m x 4 m took
+        44-246 s for seeds 1-5 on a shared core; banded growth, tried first, 2-3 s).
     relocate_tries : int
         Random spots each overlapping floe tries per relocation sweep, default 200; 0 turns
         relocation off (plain FIRE).
@@ -87,9 +93,10 @@ class Packer:
         C above which banded growth is tried before growth of all floes together, default 0.84
         (1 turns it off; see `banded`): C = 0.85 in 1-3 s CPU on 10 m x 4 m, where growth of
         all floes takes 44-246 s.
-    banded_max_seconds : float
-        Wall-time limit of the banded growth before growth of all floes takes over, default
-        60 s.
+    banded_max_seconds : float or None
+        Wall-time limit of the banded growth before growth of all floes takes over; default
+        (None) max(60 s, BANDED_SECONDS_PER_FLOE per floe), 600 s for the 20,000 floes of
+        100 m x 10 m at C = 0.85 (54 s CPU on one core).
     """
 
     margin: float = 2e-4
@@ -104,7 +111,7 @@ class Packer:
     staged_up_to: float = 0.84
     staged_max_seconds: float = 60.0
     banded_above: float = 0.84
-    banded_max_seconds: float = 60.0
+    banded_max_seconds: float | None = None
     name: str = "pack"
 
     def __post_init__(self) -> None:
@@ -115,7 +122,7 @@ class Packer:
                     f"Packer {name} must be a concentration in (0, 1), got {value}."
                 )
         for name in ("growth_max_seconds", "staged_max_seconds", "banded_max_seconds"):
-            if not getattr(self, name) > 0.0:
+            if getattr(self, name) is not None and not getattr(self, name) > 0.0:
                 raise FloeflowError(f"Packer {name} must be > 0 s, got {getattr(self, name)}.")
         if not 0.0 <= self.staged_up_to < 1.0:
             raise FloeflowError(
@@ -259,7 +266,10 @@ class Packer:
         order = np.argsort(-r, kind="stable")
         rs = r[order]
         ends = size_bands(rs, BAND_SIZE_RATIO)
-        deadline = time.perf_counter() + self.banded_max_seconds
+        limit = self.banded_max_seconds
+        if limit is None:
+            limit = max(60.0, BANDED_SECONDS_PER_FLOE * n)
+        deadline = time.perf_counter() + limit
         x = np.zeros(n)
         y = np.zeros(n)
         r_mean = float(r.mean())
@@ -267,8 +277,8 @@ class Packer:
             left = deadline - time.perf_counter()
             if left <= 0.0:
                 raise FloeflowError(
-                    f"pack: banded growth ran out of time (banded_max_seconds = "
-                    f"{self.banded_max_seconds:g} s) before band {k + 1} of {len(ends)}."
+                    f"pack: banded growth ran out of time (banded_max_seconds = {limit:g} s) "
+                    f"before band {k + 1} of {len(ends)}."
                 )
             if progress is not None:
                 progress(
