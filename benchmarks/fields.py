@@ -33,6 +33,7 @@ from floeflow.ice import (
     violations,
 )
 from floeflow.ice.generators.base import Placer
+from floeflow.ice.kernels.cells import X_WALLS
 from floeflow.ice.kernels.growth import GROWTH_DONE, grow_disks
 
 CONCENTRATIONS = (0.4, 0.55, 0.6, 0.7, 0.8, 0.84, 0.85)
@@ -115,8 +116,8 @@ def growth_ceiling(
     )
     one = np.array([0.5])
     grow_disks(
-        one, one.copy(), one * 0, one * 0, one * 0.1, one * 0, one, 1, 1.1, 0.1, 0, 1, 0, 1,
-        False, 9, 9, thermostat, 0, 1,
+        one, one.copy(), one * 0, one * 0, one * 0.1, one * 0, one, one > 0, 1, 1.1, 0.1, 0, 1,
+        0, 1, X_WALLS, 9, 9, thermostat, 0, 1,
     )  # fmt: skip
     for seed in range(1, seeds + 1):
         rng = np.random.default_rng(seed)
@@ -133,8 +134,9 @@ def growth_ceiling(
         for chunk in range(30):
             before = s
             status, s, n_ev, _, _ = grow_disks(
-                x, y, vx, vy, r, np.zeros_like(r), mass, s, 1.0 + 1e-7, rate, 0.0, 10.0, 0.0,
-                4.0, False, 1_000_000, 2000, thermostat, hop, seed + chunk,
+                x, y, vx, vy, r, np.zeros_like(r), mass, np.ones(r.size, np.bool_), s,
+                1.0 + 1e-7, rate, 0.0, 10.0, 0.0, 4.0, X_WALLS, 1_000_000, 2000, thermostat, hop,
+                seed + chunk,
             )  # fmt: skip
             events += n_ev
             trace.append(f"{c * min(s, 1.0) ** 2:.4f}")

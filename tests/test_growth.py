@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from floeflow.ice import Domain, Packer
+from floeflow.ice.kernels.cells import X_CENTRE, X_PERIODIC, X_WALLS
 from floeflow.ice.kernels.growth import (
     GROWTH_DONE,
     GROWTH_MAX_EVENTS,
@@ -60,7 +61,8 @@ def test_wall_bounce_of_a_growing_disk() -> None:
     vx, vy = np.array([0.0]), np.array([-1.0])
     r, m = np.array([0.2]), np.array([1.0])
     st, s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, 0 * r, m, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, False, 1, NO_RESCALE, False,
+        x, y, vx, vy, r, 0 * r, m, m > 0, 1.0, 1.3, 0.1, 0.0, 1.0, 0.0, 0.5, X_WALLS, 1,
+        NO_RESCALE, False,
         0.0, 1,
     )  # fmt: skip
     tau = 0.05 / 1.02
@@ -78,7 +80,8 @@ def test_head_on_collision_of_growing_disks() -> None:
     vx, vy = np.array([1.0, -1.0]), np.zeros(2)
     r, m = np.array([0.2, 0.2]), np.ones(2)
     _st, _s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, 0 * r, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, False,
+        x, y, vx, vy, r, 0 * r, m, m > 0, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, X_WALLS, 1,
+        NO_RESCALE, False,
         0.0, 1,
     )  # fmt: skip
     tau = 0.4 / 2.02
@@ -96,7 +99,8 @@ def test_head_on_collision_with_fixed_radius_parts() -> None:
     vx, vy = np.array([1.0, -1.0]), np.zeros(2)
     r, r0, m = np.array([0.1, 0.1]), np.array([0.1, 0.1]), np.ones(2)
     _st, _s, n_ev, n_coll, _ = grow_disks(
-        x, y, vx, vy, r, r0, m, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, False, 1, NO_RESCALE, False,
+        x, y, vx, vy, r, r0, m, m > 0, 1.0, 2.6, 0.05, 0.0, 2.0, 0.0, 1.0, X_WALLS, 1,
+        NO_RESCALE, False,
         0.0, 1,
     )  # fmt: skip
     tau = 0.4 / 2.01
@@ -113,8 +117,8 @@ def test_fixed_and_growing_disks_grow_to_their_own_radii() -> None:
     r = np.where(grow, rad, 0.0)
     r0 = np.where(grow, 0.0, rad)
     st, s, *_ = grow_disks(
-        x, y, vx, vy, r, r0, m, 0.5, 1.0 + 1e-7, 0.05, 0.0, 2.5, 0.0, 1.2, False, 2_000_000,
-        2000, True, 1.0, 3,
+        x, y, vx, vy, r, r0, m, m > 0, 0.5, 1.0 + 1e-7, 0.05, 0.0, 2.5, 0.0, 1.2, X_WALLS,
+        2_000_000, 2000, True, 1.0, 3,
     )  # fmt: skip
     assert st == GROWTH_DONE and s == pytest.approx(1.0 + 1e-7)
     assert brute_pairs(x, y, rad, 0.0) == 0
@@ -146,6 +150,7 @@ def test_momentum_and_energy_without_growth_periodic_in_x() -> None:
         r,
         0 * r,
         m,
+        m > 0,
         1.0,
         1.01,
         1e-15,
@@ -153,7 +158,7 @@ def test_momentum_and_energy_without_growth_periodic_in_x() -> None:
         3.0,
         0.0,
         1.5,
-        True,
+        X_PERIODIC,
         20000,
         NO_RESCALE,
         False,
@@ -170,7 +175,7 @@ def test_momentum_and_energy_without_growth_periodic_in_x() -> None:
 def test_growth_heats_and_rescaling_holds_the_energy() -> None:
     x, y, vx, vy, r, m = random_disks(60, 3.0, 1.5, False, 4)
     ke0 = float(np.sum(m * (vx**2 + vy**2)))
-    args = (1.0, 1.5, 0.01, 0.0, 3.0, 0.0, 1.5, False, 3000)
+    args = (m > 0, 1.0, 1.5, 0.01, 0.0, 3.0, 0.0, 1.5, X_WALLS, 3000)
     a = [q.copy() for q in (x, y, vx, vy)]
     grow_disks(*a, r, 0 * r, m, *args, NO_RESCALE, False, 0.0, 1)
     assert float(np.sum(m * (a[2] ** 2 + a[3] ** 2))) > 1.1 * ke0  # collisions of growing disks
@@ -194,6 +199,7 @@ def test_no_overlap_after_any_event(periodic: bool) -> None:
             r,
             0 * r,
             m,
+            m > 0,
             s,
             1.25,
             0.02,
@@ -201,7 +207,7 @@ def test_no_overlap_after_any_event(periodic: bool) -> None:
             2.0,
             0.0,
             1.0,
-            periodic,
+            X_PERIODIC if periodic else X_WALLS,
             1,
             1,
             k % 2 == 1,
@@ -230,6 +236,7 @@ def test_growth_to_the_target_with_hops_is_exact_and_reproducible(thermostat: bo
             r_target,
             0 * r_target,
             m,
+            m > 0,
             s0,
             1.0 + 1e-7,
             0.01,
@@ -237,7 +244,7 @@ def test_growth_to_the_target_with_hops_is_exact_and_reproducible(thermostat: bo
             2.5,
             0.0,
             1.2,
-            False,
+            X_WALLS,
             10**7,
             2000,
             thermostat,
@@ -252,3 +259,79 @@ def test_growth_to_the_target_with_hops_is_exact_and_reproducible(thermostat: bo
     assert np.all((yf - r_target >= 0.0) & (yf + r_target <= 1.2))
     assert outs[0][0] == outs[1][0]
     assert np.array_equal(xf, outs[1][1][0]) and np.array_equal(yf, outs[1][1][1])
+
+
+def test_bounce_off_a_fixed_disk_keeps_the_speed_and_leaves_the_obstacle() -> None:
+    # disk 0 (r = 0.1, growing at ds/dt = 0.05 from s = 1) flies at 1 along x onto the fixed
+    # disk 1 (r0 = 0.1, immobile, a finite mass that must not matter): contact when
+    # 0.5 - tau = 0.2 + 0.005 tau; u_n = -1 (n from 1 to 0) reflects in the frame of the growing
+    # surface, u_n -> 2 sigma' - u_n = 1.01, so vx = -1.01; the obstacle does not move
+    x, y = np.array([0.5, 1.0]), np.array([0.5, 0.5])
+    vx, vy = np.array([1.0, 0.0]), np.zeros(2)
+    r, r0, m = np.array([0.1, 0.0]), np.array([0.0, 0.1]), np.array([1.0, 1e-3])
+    mobile = np.array([True, False])
+    _st, s, n_ev, n_coll, _ = grow_disks(
+        x, y, vx, vy, r, r0, m, mobile, 1.0, 2.0, 0.05, 0.0, 2.0, 0.0, 1.0, X_WALLS, 1,
+        NO_RESCALE, False, 0.0, 1,
+    )  # fmt: skip
+    tau = 0.3 / 1.005
+    assert n_ev == 1 and n_coll == 1 and s == pytest.approx(1.0 + 0.05 * tau, rel=1e-14)
+    assert x.tolist() == pytest.approx([0.5 + tau, 1.0], rel=1e-14) and x[1] == 1.0
+    assert vx.tolist() == pytest.approx([-1.01, 0.0], rel=1e-14) and vy.tolist() == [0.0, 0.0]
+    # no growth, an oblique hit (cell crossings before it): the normal component reverses, the
+    # speed stays
+    x, y = np.array([0.5, 1.0]), np.array([0.45, 0.5])
+    vx, vy = np.array([1.0, 0.0]), np.array([0.3, 0.0])
+    s = 1.0
+    n_coll = 0
+    while n_coll == 0:
+        _st, s, _n, n_coll, _ = grow_disks(
+            x, y, vx, vy, np.zeros(2), np.array([0.1, 0.1]), m, mobile, s, 1.01, 1e-15, 0.0,
+            2.0, 0.0, 1.0, X_WALLS, 1, NO_RESCALE, False, 0.0, 1,
+        )  # fmt: skip
+    assert math.hypot(x[0] - 1.0, y[0] - 0.5) == pytest.approx(0.2, rel=1e-12)
+    assert math.hypot(vx[0], vy[0]) == pytest.approx(math.hypot(1.0, 0.3), rel=1e-14)
+    assert (x[1], y[1], vx[1], vy[1]) == (1.0, 0.5, 0.0, 0.0)
+
+
+@pytest.mark.parametrize(("x0", "v0", "x_hit"), [(0.5, -1.0, 0.0), (1.6, 1.0, 2.0)])
+def test_a_centre_reflects_at_a_centre_bound(x0: float, v0: float, x_hit: float) -> None:
+    # X_CENTRE on [0, 2]: the centre of a disk r = 0.2 (growing at 0.1) reaches the bound after
+    # |x_hit - x0| and reflects specularly (no growth term), its edge reaching across
+    x, y = np.array([x0]), np.array([0.5])
+    vx, vy = np.array([v0]), np.array([0.0])
+    r, m = np.array([0.2]), np.array([1.0])
+    _st, s, n_ev, n_coll, _ = grow_disks(
+        x, y, vx, vy, r, 0 * r, m, m > 0, 1.0, 1.3, 0.1, 0.0, 2.0, 0.0, 1.0, X_CENTRE, 1,
+        NO_RESCALE, False, 0.0, 1,
+    )  # fmt: skip
+    tau = abs(x_hit - x0)
+    assert n_ev == 1 and n_coll == 0 and s == pytest.approx(1.0 + 0.1 * tau, rel=1e-14)
+    assert x[0] == pytest.approx(x_hit, abs=1e-15) and vx[0] == -v0
+
+
+def test_no_overlap_after_any_event_with_obstacles_and_centre_bounds() -> None:
+    # a packing on [-0.4, 2] x [0, 1]: the disks left of x = 0 and every fourth disk inside are
+    # fixed obstacles (r0 = radius, never moving, the left ones outside the box), the others
+    # grow from s = 1 in the box x in [0, 2] with centre bounds, one event per call
+    x, y, vx, vy, rad, m = random_disks(60, 2.4, 1.0, False, 8)
+    x -= 0.4
+    mobile = (x >= 0.0) & (np.arange(rad.size) % 4 != 0)
+    assert 5 < int(np.sum(~mobile & (x < 0.0))) and 5 < int(np.sum(~mobile & (x >= 0.0)))
+    r = np.where(mobile, rad, 0.0)
+    r0 = np.where(mobile, 0.0, rad)
+    fixed_at = (x[~mobile].copy(), y[~mobile].copy())
+    s = 1.0
+    reached_across = False
+    for k in range(800):
+        _st, s, *_ = grow_disks(
+            x, y, vx, vy, r, r0, m, mobile, s, 1.3, 1.0, 0.0, 2.0, 0.0, 1.0, X_CENTRE, 1, 1,
+            k % 2 == 1, 0.5, k,
+        )  # fmt: skip
+        rs = (r0 + r * s) * (1 - 1e-12)
+        assert brute_pairs(x, y, rs) == 0
+        assert np.all((y - rs >= 0.0) & (y + rs <= 1.0))
+        assert np.all((x[mobile] >= -1e-12) & (x[mobile] <= 2.0 + 1e-12))
+        assert np.array_equal(x[~mobile], fixed_at[0]) and np.array_equal(y[~mobile], fixed_at[1])
+        reached_across |= bool(np.any(x[mobile] - rs[mobile] < 0.0))
+    assert s > 1.002 and reached_across

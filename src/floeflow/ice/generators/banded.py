@@ -84,18 +84,21 @@ def grow_band(
     radius_m: NDArray[np.float64],
     n_placed: int,
     box: tuple[float, float, float, float],
-    periodic: bool,
+    x_mode: int,
     rng: np.random.Generator,
     deadline_s: float,
     r_mean_m: float,
     progress: Progress | None = None,
+    n_fixed: int = 0,
 ) -> None:
     """Add floes n_placed, n_placed + 1, ... of ``radius_m`` to the floes before them, in place.
 
     The first n_placed centres (x, y) [m] hold floes at full size without overlap; they keep
-    their radii and may move. The new floes are inserted (full size where they fit, else at
-    INSERT_SCALE) and grown to full size by thermostatted LS growth at the rates of BAND_RATES
-    in turn. ``box`` is (x_lo, x_hi, y_lo, y_hi) [m], walls in y and, unless ``periodic``, in x.
+    their radii and may move, except the first ``n_fixed`` (<= n_placed), fixed obstacles that
+    never move (they may lie outside the box in x, unless periodic). The new floes are inserted
+    (full size where they fit, else at INSERT_SCALE) and grown to full size by thermostatted LS
+    growth at the rates of BAND_RATES in turn. ``box`` is (x_lo, x_hi, y_lo, y_hi) [m], walls
+    in y, the x edges as ``x_mode`` says (`floeflow.ice.kernels`).
     ``deadline_s`` is a `time.perf_counter` time; ``r_mean_m`` the time unit's length (the mean
     radius of the whole field). Raises FloeflowError when a floe finds no free spot even at
     INSERT_SCALE, when every rate jams, or at the deadline; x and y are then unchanged.
@@ -107,7 +110,7 @@ def grow_band(
     xs = x.copy()
     ys = y.copy()
     how = insert_full_or_small(
-        xs, ys, full, full * INSERT_SCALE, n_placed, *box, int(periodic),
+        xs, ys, full, full * INSERT_SCALE, n_placed, *box, x_mode,
         2.0 * float(full.max()) * (1.0 + 1e-9), TRIES_FULL, TRIES_SMALL, FULL_MISSES,
         new_seed(rng),
     )  # fmt: skip
@@ -126,6 +129,8 @@ def grow_band(
     r0 = np.where(fixed, full, 0.0)
     r_grow = np.where(fixed, 0.0, radius_m)
     mass = (radius_m / r_mean_m) ** 2
+    mobile = np.ones(n, dtype=np.bool_)
+    mobile[:n_fixed] = False
     rescale_every = max(RESCALE_EVERY, int(RESCALE_EVERY_PER_FLOE * n))
     x_in, y_in = xs, ys
     best_c = 0.0
@@ -139,15 +144,16 @@ def grow_band(
         events = 0
         chunk = 0
         mark_events = 0
-        mark_c = c_now = float(np.sum(np.pi * (r0 + r_grow * s) ** 2)) / area
+        mark_c = c_now = float(np.sum(np.pi * (r0 + r_grow * s)[n_fixed:] ** 2)) / area
         while True:
             status, s, n_ev, _, _ = grow_disks(
-                xs, ys, vx, vy, r_grow, r0, mass, s, S_END, rate, x_lo, x_hi, y_lo, y_hi,
-                periodic, CHUNK_EVENTS_PER_FLOE * n, rescale_every, True, HOP_TRIES, seed + chunk,
+                xs, ys, vx, vy, r_grow, r0, mass, mobile, s, S_END, rate, x_lo, x_hi, y_lo,
+                y_hi, x_mode, CHUNK_EVENTS_PER_FLOE * n, rescale_every, True, HOP_TRIES,
+                seed + chunk,
             )  # fmt: skip
             chunk += 1
             events += int(n_ev)
-            c_now = float(np.sum(np.pi * (r0 + r_grow * min(s, 1.0)) ** 2)) / area
+            c_now = float(np.sum(np.pi * (r0 + r_grow * min(s, 1.0))[n_fixed:] ** 2)) / area
             best_c = max(best_c, c_now)
             if progress is not None:
                 progress(

@@ -62,7 +62,7 @@ def grow_to_full_size(
     s_start: float,
     concentration: float,
     box: tuple[float, float, float, float],
-    periodic: bool,
+    x_mode: int,
     ladder: tuple[GrowthProtocol, ...],
     rng: np.random.Generator,
     max_seconds: float,
@@ -72,13 +72,15 @@ def grow_to_full_size(
 
     Tries the protocols of ``ladder`` in turn, each from (x0, y0) with new random velocities
     (masses proportional to area), until one reaches s = 1; raises FloeflowError when all jam
-    or the wall time ``max_seconds`` [s] runs out. ``box`` is (x_lo, x_hi, y_lo, y_hi) [m].
+    or the wall time ``max_seconds`` [s] runs out. ``box`` is (x_lo, x_hi, y_lo, y_hi) [m],
+    ``x_mode`` how its x edges act (`floeflow.ice.kernels`).
     Returns the centres (x, y) [m] of the floes at their full radii.
     """
     x_lo, x_hi, y_lo, y_hi = box
     r = np.ascontiguousarray(radius_m, dtype=np.float64)
     mass = (r / r.mean()) ** 2
     fixed = np.zeros_like(r)
+    mobile = np.ones(r.size, dtype=np.bool_)
     t0 = time.perf_counter()
     best = 0.0
     for attempt, proto in enumerate(ladder):
@@ -94,8 +96,8 @@ def grow_to_full_size(
         chunk_events = proto.chunk_events_per_floe * r.size
         while True:
             status, s, n_ev, _, _ = grow_disks(
-                x, y, vx, vy, r, fixed, mass, s, S_END, proto.growth_rate, x_lo, x_hi, y_lo, y_hi,
-                periodic, chunk_events, RESCALE_EVERY, proto.thermostat, HOP_TRIES,
+                x, y, vx, vy, r, fixed, mass, mobile, s, S_END, proto.growth_rate, x_lo, x_hi,
+                y_lo, y_hi, x_mode, chunk_events, RESCALE_EVERY, proto.thermostat, HOP_TRIES,
                 seed + chunk,
             )  # fmt: skip
             chunk += 1

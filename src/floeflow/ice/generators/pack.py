@@ -186,7 +186,7 @@ class Packer:
             s0,
             c,
             box,
-            mode == X_PERIODIC,
+            mode,
             ladder,
             rng,
             self.growth_max_seconds,
@@ -297,7 +297,7 @@ class Packer:
                     ) from err
             else:
                 grow_band(
-                    x[:end], y[:end], rs[:end], ends[k - 1], box, mode == X_PERIODIC, rng,
+                    x[:end], y[:end], rs[:end], ends[k - 1], box, mode, rng,
                     deadline, r_mean, progress,
                 )  # fmt: skip
         n_pair, n_bound = count_violations(x, y, rs, *box, mode, 2.0 * float(rs[0]) * 1.001)

@@ -5,8 +5,13 @@ J. Comput. Phys. 202 737).
 Disk i has radius r0_i + r_i s(t): a fixed part r0_i and a growing part r_i s(t), the scale
 s(t) = s_ref + g (t - t_ref) growing linearly in time (r0 = 0 is plain LS growth; r = 0 a disk of
 fixed size among growing ones, as in `floeflow.ice.generators.banded`). Disks fly ballistically
-between elastic collisions with each other and with the walls. A pair i, j at centre distance
-vector dr and relative velocity dv touches again after the smallest tau > 0 with
+between elastic collisions with each other and with the walls. Immobile disks (``mobile``
+False: fixed obstacles) never move and never hop; a collision with one reflects only the mobile
+partner (as off an infinite mass). The x edges act as ``x_mode`` says (`floeflow.ice.kernels`):
+walls on the disk extent, periodic, or bounds on the centre only (X_CENTRE: a centre reflects
+specularly at x_lo and x_hi, with no growth term, and the disk reaches across). A pair i, j
+at centre distance vector dr and relative velocity dv touches again after the smallest tau > 0
+with
 |dr + dv tau| = sigma + sigma' tau, sigma = r0_i + r0_j + (r_i + r_j) s, sigma' = (r_i + r_j) g:
 a quadratic a tau^2 + 2 b tau + c = 0 with a = dv.dv - sigma'^2, b = dr.dv - sigma sigma',
 c = dr.dr - sigma^2.
@@ -17,10 +22,11 @@ thermostat: the growth stays equally fast against the thermal motion) or scaling
 change of time unit only: the growth slows against the heating motion as the pressure rises).
 
 Events: pair collisions, wall collisions and cell crossings on a fixed cell grid of cells at
-least 2 max(r0 + r s_end) wide; one pending event per disk (the earliest), held in an indexed binary
-heap keyed by event time. A pair event predicted by disk i is stale once its partner has had an
-event since (collision counters); i then predicts anew. Positions are kept lazily: disk i's
-centre at time t is (x_i + vx_i (t - t_i), y_i + vy_i (t - t_i)).
+least 2 max(r0 + r s_end) wide (covering [x_lo, x_hi] and, unless periodic, every disk given,
+so obstacles may lie outside the box); one pending event per disk (the earliest), held in an
+indexed binary heap keyed by event time. A pair event predicted by disk i is stale once its
+partner has had an event since (collision counters); i then predicts anew. Positions are kept
+lazily: disk i's centre at time t is (x_i + vx_i (t - t_i), y_i + vy_i (t - t_i)).
 Lengths in metres, time in units of ``time_unit``: a disk of kinetic energy 1 (mass (r/r_mean)^2)
 moves r_mean per time unit.
 """
@@ -33,7 +39,7 @@ import math
 import numpy as np
 from numba import njit
 
-from floeflow.ice.kernels.cells import move_item
+from floeflow.ice.kernels.cells import X_CENTRE, X_PERIODIC, X_WALLS, move_item
 
 EV_PAIR = 0
 EV_WALL_X_LO = 1
@@ -116,11 +122,13 @@ def heap_update(ev_t, heap, where, i):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _predict(  # type: ignore[no-untyped-def]
-    i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+    i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, x_mode, gx_lo,
     ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
     ev_t, ev_type, ev_partner, ev_pcount,
 ):  # fmt: skip
-    """Disk i's earliest event after ``now`` (disk i is at its position at ``now``)."""
+    """Disk i's earliest event after ``now`` (disk i is mobile and at its position at ``now``;
+    the cell grid starts at x = ``gx_lo``)."""
+    periodic = x_mode == X_PERIODIC
     best = math.inf
     kind = EV_NONE
     partner = -1
@@ -138,7 +146,7 @@ def _predict(  # type: ignore[no-untyped-def]
         t = max((y_hi - yi - (r0[i] + ri * s_now)) / rate, 0.0)
         if t < best:
             best, kind = t, EV_WALL_Y_HI
-    if not periodic:
+    if x_mode == X_WALLS:
         rate = ri * g - vx[i]
         if rate > 0.0:
             t = max((xi - (r0[i] + ri * s_now) - x_lo) / rate, 0.0)
@@ -149,15 +157,24 @@ def _predict(  # type: ignore[no-untyped-def]
             t = max((x_hi - xi - (r0[i] + ri * s_now)) / rate, 0.0)
             if t < best:
                 best, kind = t, EV_WALL_X_HI
+    elif x_mode == X_CENTRE:  # the centre reflects at the bounds
+        if vx[i] < 0.0:
+            t = max((xi - x_lo) / -vx[i], 0.0)
+            if t < best:
+                best, kind = t, EV_WALL_X_LO
+        elif vx[i] > 0.0:
+            t = max((x_hi - xi) / vx[i], 0.0)
+            if t < best:
+                best, kind = t, EV_WALL_X_HI
     # cell crossings (none out of the grid through a wall)
     cx = dcx[i]
     cy = dcy[i]
     if vx[i] > 0.0 and (periodic or cx < ncx - 1):
-        t = max((x_lo + (cx + 1) * hx - xi) / vx[i], 0.0)
+        t = max((gx_lo + (cx + 1) * hx - xi) / vx[i], 0.0)
         if t < best:
             best, kind = t, EV_CELL_X_HI
     elif vx[i] < 0.0 and (periodic or cx > 0):
-        t = max((x_lo + cx * hx - xi) / vx[i], 0.0)
+        t = max((gx_lo + cx * hx - xi) / vx[i], 0.0)
         if t < best:
             best, kind = t, EV_CELL_X_LO
     if vy[i] > 0.0 and cy < ncy - 1:
@@ -216,15 +233,16 @@ def _cell_move(i, c_new, dcx, dcy, ncy, cell_items, cell_count, slot):  # type: 
 @njit(cache=True)
 def _fits(  # type: ignore[no-untyped-def]
     i, skip, ri, xi, yi, cx, cy, now, x, y, vx, vy, tl, r, r0, s_now, x_lo, x_hi, y_lo, y_hi,
-    periodic, ncx, ncy, cell_items, cell_count,
+    x_mode, ncx, ncy, cell_items, cell_count,
 ):  # fmt: skip
     """Whether disk i at (xi, yi) in cell (cx, cy) with radius ``ri`` s_now overlaps no wall
     and no disk other than ``skip`` (with a relative clearance of 1e-9)."""
     rs = (r0[i] + ri * s_now) * (1.0 + 1e-9)
     if yi - rs < y_lo or yi + rs > y_hi:
         return False
-    if not periodic and (xi - rs < x_lo or xi + rs > x_hi):
+    if x_mode == X_WALLS and (xi - rs < x_lo or xi + rs > x_hi):
         return False
+    periodic = x_mode == X_PERIODIC
     period = x_hi - x_lo
     for ddx in range(-1, 2):
         ccx = cx + ddx
@@ -251,31 +269,40 @@ def _fits(  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def grow_disks(  # type: ignore[no-untyped-def]
-    x, y, vx, vy, r, r0, mass, s_start, s_end, growth_rate, x_lo, x_hi, y_lo, y_hi, periodic,
-    max_events, rescale_every, thermostat, hop_tries, seed,
+    x, y, vx, vy, r, r0, mass, mobile, s_start, s_end, growth_rate, x_lo, x_hi, y_lo, y_hi,
+    x_mode, max_events, rescale_every, thermostat, hop_tries, seed,
 ):  # fmt: skip
     """Grow hard disks of radii ``r0`` + ``r`` s from s_start to s_end in place (x, y, vx, vy).
 
     Parameters
     ----------
     x, y : ndarray, shape (n,)
-        Centres [m], non-overlapping at radii r0 + r s_start and inside the box (in y, and in x
-        unless ``periodic``); overwritten with the centres at s_end.
+        Centres [m], non-overlapping at radii r0 + r s_start; the mobile ones inside the box
+        (in y, and in x as ``x_mode`` says); overwritten with the centres at s_end.
     vx, vy : ndarray, shape (n,)
-        Starting velocities [m per time unit]; overwritten with the final ones.
+        Starting velocities [m per time unit]; overwritten with the final ones (zero for the
+        immobile disks).
     r : ndarray, shape (n,)
         Growing part of the radii [m]: r0 + r at s = 1.
     r0 : ndarray, shape (n,)
         Fixed part of the radii [m] (zeros for plain LS growth).
     mass : ndarray, shape (n,)
-        Disk masses (any unit).
+        Disk masses (any unit, finite and > 0 for the mobile disks).
+    mobile : ndarray of bool, shape (n,)
+        False: a fixed obstacle, which never moves, never hops and reflects a mobile disk that
+        hits it as an infinite mass would. Immobile disks may lie outside the box (e.g. left of
+        x_lo, unless periodic); they should not grow (r = 0): nothing keeps them off the walls.
     s_start, s_end : float
         Scale of the radii at the start and at the end.
     growth_rate : float
         ds/dt at the start [1 / time unit].
     x_lo, x_hi, y_lo, y_hi : float
-        The box [m]; walls in y, and in x unless ``periodic`` (period x_hi - x_lo, then at
-        least 3 cells of 2 max(r0 + r s_end) long).
+        The box [m]; walls in y (on the disk extent).
+    x_mode : int
+        How the x edges act: X_WALLS (0) walls on the disk extent, X_PERIODIC (1) periodic
+        with period x_hi - x_lo (then at least 3 cells of 2 max(r0 + r s_end) long), X_CENTRE
+        (2) bounds on the centres (x_lo <= x <= x_hi; a centre reflects specularly there, the
+        disk reaches across).
     max_events : int
         Give up after this many events.
     rescale_every : int
@@ -287,9 +314,9 @@ def grow_disks(  # type: ignore[no-untyped-def]
         growing disks heat the packing and the growth slows against the thermal motion as the
         pressure rises (plain LS without a thermostat; cheaper).
     hop_tries : float
-        Relocation attempts per pair collision: the smaller disk of the pair jumps to a uniformly
-        random spot where it overlaps nothing (the disks that collide most are the caged ones).
-        0 turns hops off.
+        Relocation attempts per pair collision: the smaller disk of the pair (if mobile) jumps
+        to a uniformly random spot where it overlaps nothing (the disks that collide most are
+        the caged ones). 0 turns hops off.
     seed : int
         Seed of the hop moves' random stream.
 
@@ -300,10 +327,16 @@ def grow_disks(  # type: ignore[no-untyped-def]
         first (the disks are then returned at s_reached, still without overlap).
     """
     n = x.size
+    periodic = x_mode == X_PERIODIC
     cell = 2.0 * float(np.max(r0 + r * s_end)) * (1.0 + 1e-9)
-    ncx = max(1, int((x_hi - x_lo) / cell))
+    gx_lo = x_lo
+    gx_hi = x_hi
+    if not periodic:  # the grid covers every disk (obstacles may lie outside the box)
+        gx_lo = min(x_lo, float(np.min(x)))
+        gx_hi = max(x_hi, float(np.max(x)))
+    ncx = max(1, int((gx_hi - gx_lo) / cell))
     ncy = max(1, int((y_hi - y_lo) / cell))
-    hx = (x_hi - x_lo) / ncx
+    hx = (gx_hi - gx_lo) / ncx
     hy = (y_hi - y_lo) / ncy
     rho = float(np.min(r0 + r * s_start))
     cap = int((hx + 2.0 * rho) * (hy + 2.0 * rho) / (math.pi * rho * rho)) + 8
@@ -317,7 +350,10 @@ def grow_disks(  # type: ignore[no-untyped-def]
     for i in range(n):
         if periodic:
             x[i] = x_lo + (x[i] - x_lo) % period
-        cx = min(max(int((x[i] - x_lo) / hx), 0), ncx - 1)
+        if not mobile[i]:
+            vx[i] = 0.0
+            vy[i] = 0.0
+        cx = min(max(int((x[i] - gx_lo) / hx), 0), ncx - 1)
         cy = min(max(int((y[i] - y_lo) / hy), 0), ncy - 1)
         c = cx * ncy + cy
         dcx[i] = cx
@@ -327,10 +363,10 @@ def grow_disks(  # type: ignore[no-untyped-def]
         cell_count[c] += 1
     tl = np.zeros(n)
     count = np.zeros(n, np.int64)
-    ev_t = np.empty(n)
-    ev_type = np.empty(n, np.int64)
-    ev_partner = np.empty(n, np.int64)
-    ev_pcount = np.empty(n, np.int64)
+    ev_t = np.full(n, math.inf)  # immobile disks have no events of their own
+    ev_type = np.full(n, EV_NONE, np.int64)
+    ev_partner = np.full(n, -1, np.int64)
+    ev_pcount = np.zeros(n, np.int64)
     ke0 = 0.0
     for i in range(n):
         ke0 += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i])
@@ -339,11 +375,12 @@ def grow_disks(  # type: ignore[no-untyped-def]
     t_ref = 0.0
     now = 0.0
     for i in range(n):
-        _predict(
-            i, now, x, y, vx, vy, tl, r, r0, s_ref, g, x_lo, x_hi, y_lo, y_hi, periodic,
-            ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
-            ev_t, ev_type, ev_partner, ev_pcount,
-        )  # fmt: skip
+        if mobile[i]:
+            _predict(
+                i, now, x, y, vx, vy, tl, r, r0, s_ref, g, x_lo, x_hi, y_lo, y_hi, x_mode, gx_lo,
+                ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
+                ev_t, ev_type, ev_partner, ev_pcount,
+            )  # fmt: skip
     heap = np.argsort(ev_t, kind="mergesort")  # sorted (ties by index): a valid heap
     where = np.empty(n, np.int64)
     for k in range(n):
@@ -354,7 +391,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
     hop_credit = 0.0
     status = GROWTH_DONE
     np.random.seed(seed)
-    while True:
+    while n > 0:
         t_end = t_ref + (s_end - s_ref) / g
         i = heap[0]
         te = ev_t[i]
@@ -374,7 +411,7 @@ def grow_disks(  # type: ignore[no-untyped-def]
             tl[i] = now
             s_now = s_ref + g * (now - t_ref)
             _predict(
-                i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, x_mode, gx_lo,
                 ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                 ev_t, ev_type, ev_partner, ev_pcount,
             )  # fmt: skip
@@ -394,7 +431,8 @@ def grow_disks(  # type: ignore[no-untyped-def]
             x[j] += vx[j] * dt
             y[j] += vy[j] * dt
             tl[j] = now
-            count[j] += 1
+            if mobile[j]:
+                count[j] += 1
             dx = x[i] - x[j]
             if periodic:
                 dx -= period * math.floor(dx / period + 0.5)
@@ -404,20 +442,24 @@ def grow_disks(  # type: ignore[no-untyped-def]
             ny = dy / d
             w = (vx[i] - vx[j]) * nx + (vy[i] - vy[j]) * ny - (r[i] + r[j]) * g
             if w < 0.0:
-                mu = mass[i] * mass[j] / (mass[i] + mass[j])
-                jn = -2.0 * w * mu
-                vx[i] += jn / mass[i] * nx
-                vy[i] += jn / mass[i] * ny
-                vx[j] -= jn / mass[j] * nx
-                vy[j] -= jn / mass[j] * ny
+                if mobile[j]:
+                    mu = mass[i] * mass[j] / (mass[i] + mass[j])
+                    jn = -2.0 * w * mu
+                    vx[i] += jn / mass[i] * nx
+                    vy[i] += jn / mass[i] * ny
+                    vx[j] -= jn / mass[j] * nx
+                    vy[j] -= jn / mass[j] * ny
+                else:  # off a fixed obstacle: only i reflects, as off an infinite mass
+                    vx[i] -= 2.0 * w * nx
+                    vy[i] -= 2.0 * w * ny
         elif kind == EV_WALL_Y_LO:
             vy[i] = 2.0 * r[i] * g - vy[i]
         elif kind == EV_WALL_Y_HI:
             vy[i] = -2.0 * r[i] * g - vy[i]
         elif kind == EV_WALL_X_LO:
-            vx[i] = 2.0 * r[i] * g - vx[i]
+            vx[i] = -vx[i] if x_mode == X_CENTRE else 2.0 * r[i] * g - vx[i]
         elif kind == EV_WALL_X_HI:
-            vx[i] = -2.0 * r[i] * g - vx[i]
+            vx[i] = -vx[i] if x_mode == X_CENTRE else -2.0 * r[i] * g - vx[i]
         elif kind == EV_CELL_X_HI:
             cx = dcx[i] + 1
             if cx == ncx:
@@ -435,14 +477,14 @@ def grow_disks(  # type: ignore[no-untyped-def]
         elif kind == EV_CELL_Y_LO:
             _cell_move(i, dcx[i] * ncy + dcy[i] - 1, dcx, dcy, ncy, cell_items, cell_count, slot)
         _predict(
-            i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+            i, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, x_mode, gx_lo,
             ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
             ev_t, ev_type, ev_partner, ev_pcount,
         )  # fmt: skip
         heap_update(ev_t, heap, where, i)
-        if kind == EV_PAIR:
+        if kind == EV_PAIR and mobile[j]:
             _predict(
-                j, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
+                j, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, x_mode, gx_lo,
                 ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                 ev_t, ev_type, ev_partner, ev_pcount,
             )  # fmt: skip
@@ -450,19 +492,21 @@ def grow_disks(  # type: ignore[no-untyped-def]
         if kind == EV_PAIR:
             hop_credit += hop_tries
             a = i if r0[i] + r[i] * s_now <= r0[j] + r[j] * s_now else j
+            if not mobile[a]:  # an obstacle does not hop: its tries lapse
+                hop_credit -= math.floor(hop_credit)
             while hop_credit >= 1.0:
                 hop_credit -= 1.0
                 ra = r0[a] + r[a] * s_now
-                if periodic:
-                    qx = x_lo + np.random.random() * period
-                else:
+                if x_mode == X_WALLS:
                     qx = x_lo + ra + np.random.random() * (x_hi - x_lo - 2.0 * ra)
+                else:  # periodic, or centre bounds
+                    qx = x_lo + np.random.random() * period
                 qy = y_lo + ra + np.random.random() * (y_hi - y_lo - 2.0 * ra)
-                qcx = min(max(int((qx - x_lo) / hx), 0), ncx - 1)
+                qcx = min(max(int((qx - gx_lo) / hx), 0), ncx - 1)
                 qcy = min(max(int((qy - y_lo) / hy), 0), ncy - 1)
                 if not _fits(
                     a, -1, r[a], qx, qy, qcx, qcy, now, x, y, vx, vy, tl, r, r0, s_now,
-                    x_lo, x_hi, y_lo, y_hi, periodic, ncx, ncy, cell_items, cell_count,
+                    x_lo, x_hi, y_lo, y_hi, x_mode, ncx, ncy, cell_items, cell_count,
                 ):  # fmt: skip
                     continue
                 n_hop += 1
@@ -473,8 +517,8 @@ def grow_disks(  # type: ignore[no-untyped-def]
                 if qcx * ncy + qcy != dcx[a] * ncy + dcy[a]:
                     _cell_move(a, qcx * ncy + qcy, dcx, dcy, ncy, cell_items, cell_count, slot)
                 _predict(
-                    a, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
-                    ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
+                    a, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, x_mode,
+                    gx_lo, ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
                     ev_t, ev_type, ev_partner, ev_pcount,
                 )  # fmt: skip
                 heap_update(ev_t, heap, where, a)
@@ -497,11 +541,12 @@ def grow_disks(  # type: ignore[no-untyped-def]
             if thermostat:
                 # the growth rate stays: every trajectory changes, so predict every event anew
                 for k in range(n):
-                    _predict(
-                        k, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi, periodic,
-                        ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count, count,
-                        ev_t, ev_type, ev_partner, ev_pcount,
-                    )  # fmt: skip
+                    if mobile[k]:
+                        _predict(
+                            k, now, x, y, vx, vy, tl, r, r0, s_now, g, x_lo, x_hi, y_lo, y_hi,
+                            x_mode, gx_lo, ncx, ncy, hx, hy, dcx, dcy, cell_items, cell_count,
+                            count, ev_t, ev_type, ev_partner, ev_pcount,
+                        )  # fmt: skip
                 heap[:] = np.argsort(ev_t, kind="mergesort")
                 for k in range(n):
                     where[heap[k]] = k
