@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from floeflow.errors import FloeflowError
-from floeflow.ice import IceRoute
+from floeflow.ice import IceRoute, Packer
 from helpers_fields import brute_overlapping_pairs
 
 KW = {"width_m": 3.0, "concentration": 0.7, "chunk_length_m": 4.0}
@@ -74,3 +74,35 @@ def test_route_bad_input() -> None:
         IceRoute(width_m=3.0, concentration=0.5, chunk_length_m=1.0)
     with pytest.raises(FloeflowError, match="window"):
         IceRoute(width_m=3.0, concentration=0.5).floes_between(5.0, 2.0)
+
+
+def test_route_at_085_by_banded_growth_is_exact_seamless_and_reproducible() -> None:
+    # C = 0.85, 4 m wide, three 10 m chunks: FIRE with relocation jams here, banded growth packs
+    # every chunk (a packer whose relaxation gives up at once proves no chunk fell back to it)
+    kw = {"width_m": 4.0, "concentration": 0.85, "seed": 3, "packer": Packer(max_seconds=1e-9)}
+    route = IceRoute(**kw)  # type: ignore[arg-type]
+    f = route.floes_between(0.0, 30.0)
+    assert brute_overlapping_pairs(f) == 0
+    assert np.all(f.y_m - f.radius_m >= -2.0) and np.all(f.y_m + f.radius_m <= 2.0)
+    crossing = sum(int(np.sum(np.abs(f.x_m - s) < f.radius_m)) for s in (10.0, 20.0))
+    assert crossing > 10  # floes interlock across the seams
+    for k in (1, 2):  # chunks after the first hold C on average
+        c = float(np.sum(np.pi * route.chunk(k)[2] ** 2)) / 40.0
+        assert c == pytest.approx(0.85, abs=0.012)
+    parts = [route.floes_between(a, a + 7.5) for a in np.arange(0.0, 30.0, 7.5)]
+    assert sum(p.n_floes for p in parts) == f.n_floes
+    assert np.array_equal(np.sort(np.concatenate([p.x_m for p in parts])), np.sort(f.x_m))
+    again = IceRoute(**kw).floes_between(0.0, 20.0)  # type: ignore[arg-type]
+    first = route.floes_between(0.0, 20.0)
+    assert np.array_equal(again.x_m, first.x_m) and np.array_equal(again.y_m, first.y_m)
+    assert np.array_equal(again.radius_m, first.radius_m)
+
+
+def test_route_refuses_what_it_cannot_reach() -> None:
+    with pytest.raises(FloeflowError, match=r"route concentration 0\.86 .*\(0\.85, by banded"):
+        IceRoute(width_m=4.0, concentration=0.86)
+    # FIRE alone (banded growth off) reaches 0.84 in route chunks
+    with pytest.raises(FloeflowError, match=r"0\.845 is above what FIRE .*banded_above"):
+        IceRoute(width_m=4.0, concentration=0.845, banded_above=1.0)
+    with pytest.raises(FloeflowError, match="banded_above"):
+        IceRoute(width_m=4.0, concentration=0.8, banded_above=0.0)

@@ -26,10 +26,21 @@ from floeflow.ice.domain import Domain
 from floeflow.ice.field import FloeField
 from floeflow.ice.floe_list import floe_diameters
 from floeflow.ice.fsd import FloeSizeDistribution, guo2018
-from floeflow.ice.generators.pack import Packer
+from floeflow.ice.generators.pack import BANDED_SECONDS_PER_FLOE, Packer
+from floeflow.ice.generators.route_chunk import pack_chunk_banded
 from floeflow.ice.kernels.cells import X_CENTRE
 
 Chunk = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]
+
+ROUTE_BANDED_ABOVE = 0.835
+"""C above which route chunks are packed by banded growth (`pack_chunk_banded`) instead of FIRE
+with relocation (`Packer.relax`): 4 m wide, 30 m, seeds 1-2, CPU, banded against FIRE: C = 0.80
+2.8-3.5 s against 0.4-0.6 s, 0.83 4.0-4.1 against 1.2-1.3 s, 0.84 4.8-4.9 against 2.5 s (but
+FIRE at 0.84 takes 26-51 s per 100 m, its slowest chunks jamming for many seconds)."""
+
+ROUTE_FIRE_MAX_CONCENTRATION = 0.84
+"""Highest C a route reaches with FIRE with relocation alone (4 m wide, Guo 2018 FSD: 0.84 in
+26-51 s CPU per 100 m, seeds 1-3; 0.845 fails after 38 s)."""
 
 
 @dataclass(kw_only=True)
@@ -54,7 +65,13 @@ class IceRoute:
         Chunks kept in memory, default 256; asking again for an evicted chunk regenerates the
         route from its start (still deterministic).
     packer : Packer, optional
-        The chunk packer (default `Packer()`).
+        The chunk packer (default `Packer()`): its relaxation (`Packer.relax`, FIRE with
+        relocation) packs the chunks up to ``banded_above``, its ``max_concentration`` (0.85) is
+        the route's limit and its ``banded_max_seconds`` limits banded growth.
+    banded_above : float
+        C above which the chunks are packed by banded growth
+        (`floeflow.ice.generators.route_chunk`), default ROUTE_BANDED_ABOVE; 1 turns it off
+        (FIRE reaches C = 0.84 in route chunks).
     """
 
     width_m: float
@@ -65,6 +82,7 @@ class IceRoute:
     chunk_length_m: float = 10.0
     max_cached_chunks: int = 256
     packer: Packer = field(default_factory=Packer)
+    banded_above: float = ROUTE_BANDED_ABOVE
     _chunks: OrderedDict[int, Chunk] = field(default_factory=OrderedDict, init=False, repr=False)
     _last: int = field(default=-1, init=False, repr=False)
     _tail: Chunk | None = field(default=None, init=False, repr=False)
@@ -75,10 +93,23 @@ class IceRoute:
         require_in_range("concentration", self.concentration, 0.0, 1.0, hint="e.g. 0.7.")
         require_positive("thickness_m", self.thickness_m)
         require_positive("chunk_length_m", self.chunk_length_m)
-        if self.concentration > self.packer.max_concentration:
+        require_in_range(
+            "IceRoute banded_above", self.banded_above, 0.0, 1.0, high_inclusive=True,
+            hint=f"e.g. {ROUTE_BANDED_ABOVE:g} (1 turns banded growth off).",
+        )  # fmt: skip
+        c_max = self.packer.max_concentration
+        if self.concentration > c_max:
             raise FloeflowError(
-                f"route concentration {self.concentration:g} is above what pack can reach "
-                f"({self.packer.max_concentration:g}); lower it."
+                f"route concentration {self.concentration:g} is above what a route reaches "
+                f"({c_max:g}, by banded growth of its chunks); lower it to {c_max:g} or less."
+            )
+        if ROUTE_FIRE_MAX_CONCENTRATION < self.concentration <= self.banded_above:
+            raise FloeflowError(
+                f"route concentration {self.concentration:g} is above what FIRE with relocation "
+                f"reaches in route chunks ({ROUTE_FIRE_MAX_CONCENTRATION:g}): set "
+                f"IceRoute(banded_above=...) below {self.concentration:g} (default "
+                f"{ROUTE_BANDED_ABOVE:g}) or lower the concentration to "
+                f"{ROUTE_FIRE_MAX_CONCENTRATION:g}."
             )
         d_max = self.fsd.max_diameter_m
         if self.width_m < d_max:
@@ -128,17 +159,9 @@ class IceRoute:
             ox, oy, orad = self._tail
             near = ox + orad > x_lo - 2.0 * self.fsd.max_diameter_m
             obstacles = (ox[near], oy[near], orad[near])
-        x, y = self.packer.relax(
-            radius,
-            x_lo=x_lo,
-            x_hi=x_lo + lc + ext,
-            y_lo=-0.5 * self.width_m,
-            y_hi=0.5 * self.width_m,
-            x_mode=X_CENTRE,
-            rng=rng,
-            obstacles=obstacles,
-            start=start,
-            drop_x_lo=None if carry is None else x_lo + ext,
+        box = (x_lo, x_lo + lc + ext, -0.5 * self.width_m, 0.5 * self.width_m)
+        x, y = self._pack(
+            k, radius, box, rng, obstacles, start, None if carry is None else x_lo + ext
         )
         keep = x < x_lo + lc
         chunk = (x[keep], y[keep], radius[keep])
@@ -150,6 +173,46 @@ class IceRoute:
         self._last = k
         while len(self._chunks) > self.max_cached_chunks:
             self._chunks.popitem(last=False)
+
+    def _pack(
+        self,
+        k: int,
+        radius: NDArray[np.float64],
+        box: tuple[float, float, float, float],
+        rng: np.random.Generator,
+        obstacles: Chunk | None,
+        start: tuple[NDArray[np.float64], NDArray[np.float64]] | None,
+        drop_x_lo: float | None,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Centres of chunk k's floes: banded growth above ``banded_above``, else (or where
+        that jams, if FIRE can reach C) FIRE with relocation."""
+        if self.concentration > self.banded_above:
+            limit = self.packer.banded_max_seconds
+            if limit is None:
+                limit = max(60.0, BANDED_SECONDS_PER_FLOE * radius.size)
+            try:
+                return pack_chunk_banded(
+                    radius, box=box, rng=rng, max_seconds=limit, obstacles=obstacles, start=start
+                )
+            except FloeflowError as err:
+                if self.concentration > ROUTE_FIRE_MAX_CONCENTRATION:
+                    raise FloeflowError(
+                        f"route chunk {k} could not be packed at C = {self.concentration:g} "
+                        f"({err}); lower the concentration (routes reach "
+                        f"{self.packer.max_concentration:g} with the Guo 2018 FSD, 4 m wide)."
+                    ) from err
+        return self.packer.relax(
+            radius,
+            x_lo=box[0],
+            x_hi=box[1],
+            y_lo=box[2],
+            y_hi=box[3],
+            x_mode=X_CENTRE,
+            rng=rng,
+            obstacles=obstacles,
+            start=start,
+            drop_x_lo=drop_x_lo,
+        )
 
     def floes_between(self, x_start_m: float, x_end_m: float) -> FloeField:
         """The floes whose centres lie in [x_start_m, x_end_m), as a FloeField.
