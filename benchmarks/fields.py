@@ -6,6 +6,7 @@ Usage:
     PYTHONPATH=src python benchmarks/fields.py --growth   # only: how far hard-disk LS growth gets
     PYTHONPATH=src python benchmarks/fields.py --pack     # only: pack at C = 0.84 and 0.85
     PYTHONPATH=src python benchmarks/fields.py --pack --full  # also LS growth of all at 0.85
+    PYTHONPATH=src python benchmarks/fields.py --route    # only: IceRoute at C = 0.84 and 0.85
 
 Times are CPU seconds of this process (one core: the kernels are single-threaded; wall-clock
 on a shared machine drifts with its load), after a warm-up call that compiles (or loads from
@@ -160,6 +161,7 @@ def warm_up() -> None:
         length_m=1.0, width_m=1.0, concentration=0.3, method=GeneticAlgorithm(m0=20, m1=10, m2=2)
     )
     IceRoute(width_m=2.0, concentration=0.3, chunk_length_m=2.0).floes_between(0.0, 3.0)
+    IceRoute(width_m=2.0, concentration=0.85, chunk_length_m=2.0).floes_between(0.0, 3.0)
     for packer in (Packer(banded_above=0.5), Packer(staged_up_to=0.0, growth_above=0.5)):
         generate_field(length_m=2.0, width_m=2.0, concentration=0.6, method=packer)
     dt = time.process_time() - t0
@@ -247,11 +249,36 @@ def route_timing(length_m: float) -> None:
     )
 
 
+def route_at_limit(seeds: int, length_m: float = 100.0) -> None:
+    """IceRoute near its limit, 4 m wide: FIRE with relocation (banded growth off) at C = 0.84
+    against banded growth of the chunks at 0.84 and 0.85, CPU seconds per route."""
+    print(f"\n== IceRoute at C = 0.84-0.85, width 4 m, {length_m:g} m, chunks of 10 m (CPU) ==")
+    rows = ((0.84, 1.0, "FIRE"), (0.84, 0.5, "banded"), (0.85, 0.5, "banded"))
+    for c, banded_above, name in rows:
+        for seed in range(1, seeds + 1):
+            t0 = time.process_time()
+            try:
+                route = IceRoute(width_m=4.0, concentration=c, seed=seed, banded_above=banded_above)
+                f = route.floes_between(0.0, length_m)
+            except FloeflowError as err:
+                print(f"C = {c}, {name:>6}, seed {seed}: failed after "
+                      f"{time.process_time() - t0:.1f} s ({err})")  # fmt: skip
+                continue
+            dt = time.process_time() - t0
+            n_pair, _ = violations(f.x_m, f.y_m, f.radius_m, f.domain)
+            c_got = f.ice_area_m2 / (length_m * 4.0)
+            print(
+                f"C = {c}, {name:>6}, seed {seed}: {dt:5.1f} s, {f.n_floes} floes, C over the "
+                f"route {c_got:.4f}, {n_pair} overlapping pairs"
+            )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--full", action="store_true", help="60 s limits, route of 500 m")
     parser.add_argument("--growth", action="store_true", help="only the LS growth runs")
     parser.add_argument("--pack", action="store_true", help="only pack at C = 0.84 and 0.85")
+    parser.add_argument("--route", action="store_true", help="only IceRoute at C = 0.84-0.85")
     args = parser.parse_args()
     if args.growth:
         growth_ceiling(6, rate=1e-3)
@@ -262,10 +289,14 @@ def main() -> None:
     if args.pack:
         pack_at_limit(3, 600.0, fire=False, ls_all=args.full)
         return
+    if args.route:
+        route_at_limit(3)
+        return
     methods_table(limit)
     pack_at_limit(3, 600.0)
     pack_scaling((1_000, 10_000, 100_000))
     route_timing(500.0 if args.full else 200.0)
+    route_at_limit(3)
 
 
 if __name__ == "__main__":

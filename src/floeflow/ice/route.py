@@ -3,7 +3,9 @@
 Chunk k holds the floes whose centres lie in x in [k L_c, (k+1) L_c), y in [-W/2, W/2] (floes
 fully inside in y). Chunk k is packed by `Packer` over the strip [k L_c, (k+1) L_c + L_e)
 (L_e = 4 largest floe diameters) with centres bounded in x and floes free to reach across the
-bounds, around the frozen floes at the end of chunk k-1 (fixed obstacles). Its floes are the
+bounds, around the frozen floes at the end of chunk k-1 (fixed obstacles): by FIRE with
+relocation (`Packer.relax`) up to C = ROUTE_BANDED_ABOVE, by banded growth
+(`floeflow.ice.generators.route_chunk`) above, up to C = 0.85. Its floes are the
 floes packed with chunk k-1 whose centres fell beyond k L_c (carried over, still mobile) plus new
 floes drawn from the random stream of (seed, k) for the area C L_c W and dropped in the new part
 of the strip. The floes with centres beyond (k+1) L_c are carried on to chunk k+1. So every
