@@ -38,11 +38,11 @@ ROUTE_BANDED_ABOVE = 0.835
 """C above which route chunks are packed by banded growth (`pack_chunk_banded`) instead of FIRE
 with relocation (`Packer.relax`): 4 m wide, 30 m, seeds 1-2, CPU, banded against FIRE: C = 0.80
 2.8-3.5 s against 0.4-0.6 s, 0.83 4.0-4.1 against 1.2-1.3 s, 0.84 4.8-4.9 against 2.5 s (but
-FIRE at 0.84 takes 26-51 s per 100 m, its slowest chunks jamming for many seconds)."""
+FIRE at 0.84 takes 24-51 s per 100 m, its slowest chunks jamming for many seconds)."""
 
 ROUTE_FIRE_MAX_CONCENTRATION = 0.84
 """Highest C a route reaches with FIRE with relocation alone (4 m wide, Guo 2018 FSD: 0.84 in
-26-51 s CPU per 100 m, seeds 1-3; 0.845 fails after 38 s)."""
+24-51 s CPU per 100 m, seeds 1-3; 0.845 fails after 38 s)."""
 
 
 @dataclass(kw_only=True)
