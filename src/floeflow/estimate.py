@@ -11,10 +11,10 @@ scale and every other setting of the study it came from, and only inside the ran
 numbers the study held fixed are valid only at their value, and anything outside is refused
 (an extrapolation is not an estimate).
 
-No formula ships with floeflow yet: none may be made up before real studies have been run.
 The coefficients come from a ``results.nc`` the user names (``floeflow estimate --results DIR``),
-or from ``floeflow/data/ice_resistance_fit.json`` once one is written from real results with
-`save_formula`.
+or from the formula shipped in ``floeflow/data/ice_resistance_fit.json``: the fit to a real run of
+studies/speed_concentration.toml (`formula_from_results`, written with `save_formula`; see
+docs/sweeps.md and docs/validation/README.md for the run it came from).
 """
 
 from __future__ import annotations
