@@ -1,6 +1,8 @@
 """The hull as the DEM sees it: a stack of horizontal section polygons (SPEC §7 hull contact).
 
-Each floe meets the section whose level is nearest its height z (the local free-surface elevation).
+Each floe meets the hull at its height z (the local free-surface elevation): between two levels,
+the hull whose signed distance is interpolated linearly in z between the two sections
+(`floeflow.dem.kernels.hull.disk_hull`), so the side a floe meets moves continuously with z.
 Sections may be non-convex. For speed the edges of each section are binned along x, so a floe
 only visits the edges whose x-span overlaps its own.
 """
@@ -15,10 +17,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from floeflow.dem.kernels.hull import boundary_gap_bound
 from floeflow.errors import FloeflowError
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
+
+LEVEL_SHIFT_SPACING_M = 0.002
+"""Sampling of the section boundaries for `HullShape.level_shift_m` [m] (it adds half this)."""
 
 
 def _ccw(vertices: FloatArray) -> FloatArray:
@@ -48,6 +54,11 @@ class HullShape:
         All edges (x0, y0, x1, y1), counter-clockwise, section after section.
     level_offsets : (nl + 1,) int
         Edges of section k are ``edges[level_offsets[k]:level_offsets[k + 1]]``.
+    level_shift_m : (nl - 1,) float
+        Upper bound of the distance between the boundaries of sections k and k + 1 (Hausdorff,
+        sampled every `LEVEL_SHIFT_SPACING_M`, plus half that) [m]: how far the hull side can
+        move between two levels (on the KCS, up to 70 mm near the transom between z = -1 cm and
+        0, 9-12 mm at the aft shoulder). The contact search reaches this much beyond a floe.
     bbox : (nl, 4) float
         (x_min, x_max, y_min, y_max) of each section.
     bin_x0, bin_dx : (nl,) float ; bin_count : (nl,) int ; bin_offsets : (nl + 1,) int
@@ -62,6 +73,7 @@ class HullShape:
     bin_width_m: float | None = None
     edges: FloatArray = field(init=False)
     level_offsets: IntArray = field(init=False)
+    level_shift_m: FloatArray = field(init=False)
     bbox: FloatArray = field(init=False)
     bin_x0: FloatArray = field(init=False)
     bin_dx: FloatArray = field(init=False)
@@ -117,6 +129,11 @@ class HullShape:
         object.__setattr__(self, "levels_m", levels)
         object.__setattr__(self, "edges", np.ascontiguousarray(np.concatenate(edges)))
         object.__setattr__(self, "level_offsets", np.array(offsets, dtype=np.int64))
+        shift = [
+            boundary_gap_bound(edges[k], edges[k + 1], LEVEL_SHIFT_SPACING_M)
+            for k in range(len(edges) - 1)
+        ]
+        object.__setattr__(self, "level_shift_m", np.array(shift, dtype=np.float64))
         object.__setattr__(self, "bbox", np.array(boxes, dtype=np.float64))
         object.__setattr__(self, "bin_x0", np.array(x0s))
         object.__setattr__(self, "bin_dx", np.array(dxs))
@@ -125,12 +142,22 @@ class HullShape:
         object.__setattr__(self, "bin_start", start)
         object.__setattr__(self, "bin_edges", flat)
 
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """Unpickle; a shape pickled before `level_shift_m` existed (an older checkpoint) is
+        rebuilt from its levels and sections."""
+        for key, value in state.items():
+            object.__setattr__(self, key, value)
+        if "level_shift_m" not in state:
+            self.__post_init__()
+
     @property
     def kernel_arrays(self) -> tuple[Any, ...]:
-        """The arrays of the DEM kernel's hull argument, in its order (levels, edges, level
-        offsets, bbox, bin x0, bin dx, bin count, bin offsets, bin start, bin edges)."""
+        """The arrays of the DEM kernel's hull argument, in its order (levels, level shifts,
+        edges, level offsets, bbox, bin x0, bin dx, bin count, bin offsets, bin start, bin
+        edges)."""
         return (
             self.levels_m,
+            self.level_shift_m,
             self.edges,
             self.level_offsets,
             self.bbox,

@@ -2,7 +2,10 @@
 
 Each forcing interval (default 0.01 s, the paper's CFD step) the forcing is evaluated once, the
 compiled loop `advance` runs the DEM sub-steps with that force held constant, and the window
-removes and injects floes. `run` returns the interval outputs as an xarray Dataset (STYLE §6, §8).
+removes and injects floes. A forcing that gives floe heights (the free-surface elevation) has
+each floe's height move linearly over the interval from the last one to the new one, so the
+hull a floe meets at its height moves continuously instead of jumping once an interval. `run`
+returns the interval outputs as an xarray Dataset (STYLE §6, §8).
 """
 
 from __future__ import annotations
@@ -86,17 +89,23 @@ class Simulation:
         self.skin_m = skin_m
         self.reorder_every = int(reorder_every)
         self._intervals = 0
+        self._has_heights = False
 
-    def _forcing(self) -> tuple[np.ndarray, np.ndarray]:
+    def _forcing(self) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """(force, torque, heights at the end of the interval or None)."""
         out: Any = self.forcing(self.model, self.state)
         force = np.asarray(out[0], dtype=np.float64)
         torque = np.asarray(out[1], dtype=np.float64)
-        if len(out) > 2:
-            elev = np.asarray(out[2], dtype=np.float64)
-            if elev.shape != (self.state.n_floes,) or not np.all(np.isfinite(elev)):
-                raise FloeflowError("the forcing's elevation must be finite, shape (n,).")
+        if len(out) <= 2:
+            return force, torque, None
+        elev = np.asarray(out[2], dtype=np.float64)
+        if elev.shape != (self.state.n_floes,) or not np.all(np.isfinite(elev)):
+            raise FloeflowError("the forcing's elevation must be finite, shape (n,).")
+        if not getattr(self, "_has_heights", True):
+            # the first interval: the heights held (no earlier ones to move from)
             self.state = FloeState(**{**_fields(self.state), "elevation_m": elev})
-        return force, torque
+            self._has_heights = True
+        return force, torque, elev
 
     def run(self, duration_s: float, *, progress: bool = False) -> xr.Dataset:
         """Advance by ``duration_s`` [s] (whole intervals) and return per-interval outputs.
@@ -118,7 +127,7 @@ class Simulation:
             task = bar.add_task("DEM", total=n_int)
         try:
             for _ in range(n_int):
-                force, torque = self._forcing()
+                force, torque, elev = self._forcing()
                 self.state, out = advance(
                     self.model,
                     self.state,
@@ -126,6 +135,7 @@ class Simulation:
                     self.dt_s,
                     external_force_n=force,
                     external_torque_n_m=torque,
+                    elevation_end_m=elev,
                     skin_m=self.skin_m,
                 )
                 n_in = n_out = n_drop = 0

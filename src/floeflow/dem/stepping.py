@@ -27,8 +27,8 @@ _EMPTY_F = np.zeros(0)
 _EMPTY_F2 = np.zeros((0, 4))
 _EMPTY_I = np.zeros(0, dtype=np.int64)
 _NO_HULL = (
-    _EMPTY_F, _EMPTY_F2, _EMPTY_I, _EMPTY_F2, _EMPTY_F, _EMPTY_F, _EMPTY_I, _EMPTY_I, _EMPTY_I,
-    _EMPTY_I,
+    _EMPTY_F, _EMPTY_F, _EMPTY_F2, _EMPTY_I, _EMPTY_F2, _EMPTY_F, _EMPTY_F, _EMPTY_I, _EMPTY_I,
+    _EMPTY_I, _EMPTY_I,
 )  # fmt: skip
 """The hull arrays of `advance_kernel` for a model without a hull."""
 _ERROR_TEXT = {
@@ -126,6 +126,7 @@ def advance(
     *,
     external_force_n: FloatArray | None = None,
     external_torque_n_m: FloatArray | None = None,
+    elevation_end_m: FloatArray | None = None,
     skin_m: float | None = None,
     n_threads: int | None = None,
 ) -> tuple[FloeState, AdvanceOutput]:
@@ -145,6 +146,11 @@ def advance(
         External force on each floe [N], constant over the interval (default zero).
     external_torque_n_m : (n,) float, optional
         External yaw torque [N m], constant over the interval (default zero).
+    elevation_end_m : (n,) float, optional
+        Floe heights z at the end of the interval [m]: the heights, which pick the hull at each
+        floe's level, move linearly from ``state.elevation_m`` to these over the steps, so the
+        hull side a floe meets moves continuously (default: held at ``state.elevation_m``).
+        The returned state carries them.
     skin_m : float, optional
         Verlet skin [m]; default `default_skin_m`. The list is rebuilt when a floe has moved
         more than half the skin since the last build.
@@ -189,6 +195,15 @@ def advance(
         )
     if not (np.all(np.isfinite(ext_f)) and np.all(np.isfinite(ext_t))):
         raise FloeflowError("the external force or torque has NaN or infinite values.")
+    elev_end = (
+        state.elevation_m
+        if elevation_end_m is None
+        else np.ascontiguousarray(elevation_end_m, dtype=np.float64)
+    )
+    if elev_end.shape != (n,) or not np.all(np.isfinite(elev_end)):
+        raise FloeflowError(
+            f"elevation_end_m must be finite with shape ({n},), got shape {elev_end.shape}."
+        )
     law = model.contact
     params = np.array(
         [
@@ -239,6 +254,7 @@ def advance(
         np.ascontiguousarray(ext_f),
         np.ascontiguousarray(ext_t),
         state.elevation_m,
+        elev_end - state.elevation_m,
         old_offsets,
         old_j,
         old_spring,
@@ -271,7 +287,7 @@ def advance(
         velocity_m_s=vel,
         yaw_rad=yaw,
         yaw_rate_rad_s=omega,
-        elevation_m=state.elevation_m,
+        elevation_m=elev_end,
         time_s=state.time_s + n_steps * dt,
         contact_pairs=np.column_stack([pair_i[keep], pair_j[keep]]),
         contact_spring_m=spring[keep],

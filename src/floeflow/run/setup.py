@@ -18,7 +18,8 @@ from floeflow.constants import ICE_DENSITY_KG_M3, Water, froude_to_speed, speed_
 from floeflow.errors import FloeflowError
 
 HULL_SECTION_LEVELS_M = np.linspace(-0.04, 0.04, 9)
-"""Heights of the hull sections the floes meet [m]: each floe uses the one nearest its eta."""
+"""Heights of the hull sections the floes meet [m]: a floe at height eta meets the hull
+interpolated between the two sections that bracket it (`floeflow.dem.HullShape`)."""
 
 
 @dataclass(frozen=True, kw_only=True, eq=False)

@@ -26,7 +26,7 @@ from numba import njit, prange
 from numpy.typing import NDArray
 
 from floeflow.dem.kernels.contact import contact_force
-from floeflow.dem.kernels.hull import disk_polygon, near_section, nearest_level
+from floeflow.dem.kernels.hull import disk_hull, level_bracket, near_section
 from floeflow.dem.kernels.neighbours import (
     build_pairs,
     build_pairs_serial,
@@ -44,9 +44,9 @@ ERR_WALL_OVERLAP = 4
 F64 = NDArray[np.float64]
 I64 = NDArray[np.int64]
 I8 = NDArray[np.int8]
-HullArrays = tuple[F64, F64, I64, F64, F64, F64, I64, I64, I64, I64]
-"""`HullShape` arrays: levels, edges, level offsets, bbox, bin x0, bin dx, bin count, bin offsets,
-bin start, bin edges (all empty without a hull)."""
+HullArrays = tuple[F64, F64, F64, I64, F64, F64, F64, I64, I64, I64, I64]
+"""`HullShape` arrays: levels, level shifts, edges, level offsets, bbox, bin x0, bin dx, bin count,
+bin offsets, bin start, bin edges (all empty without a hull)."""
 
 
 @njit(cache=True)
@@ -160,6 +160,8 @@ def _floe_chunk(
     mass: F64,
     radius: F64,
     elev: F64,
+    elev_delta: F64,
+    frac: float,
     params: F64,
     flags: I64,
     walls: F64,
@@ -181,9 +183,10 @@ def _floe_chunk(
 ) -> None:
     """Per-floe pass: sum thread buffers, wall and hull contacts, then half kicks and drift.
 
-    ``walls`` = (has_walls, y_min, y_max) [m]; ``hull`` the `HullShape` arrays (levels, edges,
-    level offsets, bbox, bin x0, bin dx, bin count, bin offsets, bin start, bin edges), the hull
-    absent when its levels are empty.
+    ``walls`` = (has_walls, y_min, y_max) [m]; ``hull`` the `HullShape` arrays (levels, level
+    shifts, edges, level offsets, bbox, bin x0, bin dx, bin count, bin offsets, bin start, bin
+    edges), the hull absent when its levels are empty. A floe meets the hull at its height
+    ``elev + frac elev_delta`` [m] (``frac`` = step / steps of the interval).
     ``hull_sum[t]`` accumulates (F_x, F_y, M_z) on the hull [N, N, N m] (M_z about the origin);
     ``hull_impulse`` (n, 2) accumulates F dt per floe [N s]; ``hull_point`` (n, 3) keeps the last
     contact point (x, y) and a touching flag. ``err[t]`` = code * 2**32 + floe on a blow-up.
@@ -259,15 +262,20 @@ def _floe_chunk(
                     wall_spring[i, 0] = 0.0
                     wall_spring[i, 1] = 0.0
             if has_hull:
-                lev = nearest_level(hull[0], elev[i])
+                # the floe's height moves linearly over the interval, from its elevation at the
+                # start to the next one (``frac`` of the way at this step)
+                lev, w = level_bracket(hull[0], elev[i] + frac * elev_delta[i])
                 hit = False
                 qx = qy = nx = ny = overlap = 0.0
                 # most floes are far from the hull: an inline box test spares them the call,
                 # whose reference counting of the hull arrays alone costs hundreds of ns
-                if near_section(hull[3], lev, x, y, r):
-                    hit, qx, qy, nx, ny, overlap = disk_polygon(
-                        x, y, r, lev, hull[1], hull[2], hull[3], hull[4], hull[5], hull[6],
-                        hull[7], hull[8], hull[9],
+                # (the floe meets the hull between two sections only if it meets one of them)
+                if near_section(hull[4], lev, x, y, r) or (
+                    w > 0.0 and near_section(hull[4], lev + 1, x, y, r)
+                ):
+                    hit, qx, qy, nx, ny, overlap = disk_hull(
+                        x, y, r, elev[i] + frac * elev_delta[i], hull[0], hull[1], hull[2],
+                        hull[3], hull[4], hull[5], hull[6], hull[7], hull[8], hull[9], hull[10],
                     )  # fmt: skip
                 if hit:
                     if overlap > 0.5 * r and err[t] < 0:
@@ -425,6 +433,8 @@ def _floe_phase(
     mass: F64,
     radius: F64,
     elev: F64,
+    elev_delta: F64,
+    frac: float,
     params: F64,
     flags: I64,
     walls: F64,
@@ -442,13 +452,13 @@ def _floe_phase(
     max_disp2: F64,
 ) -> None:
     """Phase 2 of a step on thread ``t``: its share of the floes (``start``: begin the next
-    step with its half kick and drift)."""
+    step with its half kick and drift; ``frac``: the step's fraction of the interval)."""
     n = pos.shape[0]
     _floe_chunk(
         t * n // n_threads, (t + 1) * n // n_threads, t, pos, yaw, vel, omega, fc, tc, buf,
-        inv_m, inv_i, ext_f, ext_t, mass, radius, elev, params, flags, walls, wall_spring, hull,
-        hull_spring, hull_sum, hull_impulse, hull_point, ref_pos, dt, True, True, True, start,
-        err, hull_counts, max_disp2,
+        inv_m, inv_i, ext_f, ext_t, mass, radius, elev, elev_delta, frac, params, flags, walls,
+        wall_spring, hull, hull_spring, hull_sum, hull_impulse, hull_point, ref_pos, dt, True, True,
+        True, start, err, hull_counts, max_disp2,
     )  # fmt: skip
 
 
@@ -473,6 +483,7 @@ def _thread_steps(
     ext_f: F64,
     ext_t: F64,
     elev: F64,
+    elev_delta: F64,
     pair_i: I64,
     pair_j: I64,
     spring: F64,
@@ -518,8 +529,9 @@ def _thread_steps(
             barrier(bar, n_threads)
         _floe_phase(
             t, n_threads, pos, yaw, vel, omega, fc, tc, buf, inv_m, inv_i, ext_f, ext_t, mass,
-            radius, elev, params, flags, walls, wall_spring, hull, hull_spring, hull_sum,
-            hull_impulse, hull_point, ref_pos, dt, step < n_steps, err, hull_counts, max_disp2,
+            radius, elev, elev_delta, step / n_steps, params, flags, walls, wall_spring, hull,
+            hull_spring, hull_sum, hull_impulse, hull_point, ref_pos, dt, step < n_steps, err,
+            hull_counts, max_disp2,
         )  # fmt: skip
         if n_threads > 1:
             barrier(bar, n_threads)
@@ -562,6 +574,7 @@ def _thread_region(
     ext_f: F64,
     ext_t: F64,
     elev: F64,
+    elev_delta: F64,
     pair_i: I64,
     pair_j: I64,
     spring: F64,
@@ -588,9 +601,10 @@ def _thread_region(
     for t in prange(n_threads):
         _thread_steps(
             t, n_threads, bar, first_step, n_steps, half_skin2, pos, yaw, vel, omega, fc, tc,
-            radius, mass, inv_m, inv_i, ext_f, ext_t, elev, pair_i, pair_j, spring, touch, buf,
-            params, flags, walls, wall_spring, hull, hull_spring, hull_sum, hull_impulse,
-            hull_point, ref_pos, dt, err, pair_counts, hull_counts, max_disp2, progress,
+            radius, mass, inv_m, inv_i, ext_f, ext_t, elev, elev_delta, pair_i, pair_j, spring,
+            touch, buf, params, flags, walls, wall_spring, hull, hull_spring, hull_sum,
+            hull_impulse, hull_point, ref_pos, dt, err, pair_counts, hull_counts, max_disp2,
+            progress,
         )  # fmt: skip
 
 
@@ -617,6 +631,7 @@ def advance_kernel(
     ext_f: F64,
     ext_t: F64,
     elev: F64,
+    elev_delta: F64,
     old_offsets: I64,
     old_j: I64,
     old_spring: F64,
@@ -637,6 +652,8 @@ def advance_kernel(
 ) -> tuple[I64, I64, F64, I8]:
     """Run ``n_steps`` velocity-Verlet steps in place on pos, yaw, vel, omega, fc, tc and springs,
     on ``n_threads`` threads; ``old_*`` is the start's half pair list (CSR by i, j > i).
+    Floe heights (which pick the hull section) move linearly from ``elev`` at the start to
+    ``elev + elev_delta`` at the last step [m].
 
     ``out`` (9,) receives: 0-2 the hull impulse (J_x, J_y, angular impulse about z) over the run
     [N s, N s, N m s]; 3 the sum over steps of floe-floe contacts; 4 the sum over steps of hull
@@ -670,7 +687,8 @@ def advance_kernel(
         )  # fmt: skip
         _floe_chunk(
             0, n, 0, pos, yaw, vel, omega, fc, tc, buf, inv_m, inv_i, ext_f, ext_t, mass, radius,
-            elev, params, flags, walls, wall_spring, hull, hull_spring, scratch, hull_impulse,
+            elev, elev_delta, 0.0, params, flags, walls, wall_spring, hull, hull_spring, scratch,
+            hull_impulse,
             hull_point, ref_pos, dt, True, False, False, False, err, hull_counts, max_disp2,
         )  # fmt: skip
         error = _first_error(err)
@@ -679,7 +697,8 @@ def advance_kernel(
     if error < 0 and n_steps > 0:  # the first half kick and drift
         _floe_chunk(
             0, n, 0, pos, yaw, vel, omega, fc, tc, buf, inv_m, inv_i, ext_f, ext_t, mass, radius,
-            elev, params, flags, walls, wall_spring, hull, hull_spring, scratch, hull_impulse,
+            elev, elev_delta, 0.0, params, flags, walls, wall_spring, hull, hull_spring, scratch,
+            hull_impulse,
             hull_point, ref_pos, dt, False, False, False, True, err, hull_counts, max_disp2,
         )  # fmt: skip
         error = _first_error(err)
@@ -701,14 +720,16 @@ def advance_kernel(
         if n_threads == 1:
             _thread_steps(
                 0, 1, bar, step, n_steps, half_skin2, pos, yaw, vel, omega, fc, tc, radius, mass,
-                inv_m, inv_i, ext_f, ext_t, elev, pair_i, pair_j, spring, touch, buf, params,
+                inv_m, inv_i, ext_f, ext_t, elev, elev_delta, pair_i, pair_j, spring, touch, buf,
+                params,
                 flags, walls, wall_spring, hull, hull_spring, hull_sum, hull_impulse, hull_point,
                 ref_pos, dt, err, pair_counts, hull_counts, max_disp2, progress,
             )  # fmt: skip
         else:
             _thread_region(
                 n_threads, bar, step, n_steps, half_skin2, pos, yaw, vel, omega, fc, tc, radius,
-                mass, inv_m, inv_i, ext_f, ext_t, elev, pair_i, pair_j, spring, touch, buf,
+                mass, inv_m, inv_i, ext_f, ext_t, elev, elev_delta, pair_i, pair_j, spring, touch,
+                buf,
                 params, flags, walls, wall_spring, hull, hull_spring, hull_sum, hull_impulse,
                 hull_point, ref_pos, dt, err, pair_counts, hull_counts, max_disp2, progress,
             )  # fmt: skip
