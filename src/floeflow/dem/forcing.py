@@ -19,7 +19,8 @@ class Forcing(Protocol):
 
     ``__call__(model, state)`` returns ``(force (n, 2) [N], torque (n,) [N m])``, or
     ``(force, torque, elevation (n,) [m])`` to also set each floe's height z (the local
-    free-surface elevation, which picks the hull section it meets).
+    free-surface elevation, the height at which it meets the hull): `Simulation` moves each
+    floe's height linearly over the interval from the last elevation to this one.
     """
 
     def __call__(

@@ -36,8 +36,8 @@ class FloeState:
     yaw_rate_rad_s : (n,) float, default zeros
         Yaw rates [rad/s].
     elevation_m : (n,) float, default zeros
-        Height z of each floe (the local free-surface elevation eta) [m]; picks the hull section
-        the floe meets.
+        Height z of each floe (the local free-surface elevation eta) [m], at which it meets the
+        hull (between two hull sections, the hull interpolated in z).
     time_s : float, default 0
         Time [s].
     contact_pairs : (m, 2) int, default none
