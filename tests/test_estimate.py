@@ -76,12 +76,12 @@ def test_formula_round_trips_through_its_fit_file(tmp_path: Path) -> None:
 
 def test_shipped_formula_is_the_speed_concentration_study() -> None:
     """Pinned regression: the fit shipped in the package comes from the real 20-point study
-    (studies/speed_concentration.toml, rerun 2026-12-12 with the concentration-aware inlet,
-    Lpp / 2 up to C 0.6 and 1.5 Lpp at 0.7: R_ice = 1032 N Fr^2.06 C^2.05) and refuses
-    values outside its range of validity."""
+    (studies/speed_concentration.toml, rerun 2026-12-12 in session 4 with the continuous hull
+    contact and the concentration-aware inlet, Lpp / 2 up to C 0.6 and 1.5 Lpp at 0.7:
+    R_ice = 921 N Fr^2.01 C^2.07) and refuses values outside its range of validity."""
     formula = shipped_formula()
     r = formula.estimate({"froude": 0.12, "concentration": 0.6})
-    assert r.R_ice_N == pytest.approx(4.616, rel=2e-3)
+    assert r.R_ice_N == pytest.approx(4.517, rel=2e-3)
     assert r.R_ice_low_N < r.R_ice_N < r.R_ice_high_N
     with pytest.raises(FloeflowError, match="froude"):
         formula.estimate({"froude": 0.25, "concentration": 0.6})
