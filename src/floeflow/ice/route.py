@@ -28,7 +28,7 @@ from floeflow.ice.domain import Domain
 from floeflow.ice.field import FloeField
 from floeflow.ice.floe_list import floe_diameters
 from floeflow.ice.fsd import FloeSizeDistribution, guo2018
-from floeflow.ice.generators.pack import BANDED_SECONDS_PER_FLOE, Packer
+from floeflow.ice.generators.pack import Packer
 from floeflow.ice.generators.route_chunk import pack_chunk_banded
 from floeflow.ice.kernels.cells import X_CENTRE
 
@@ -189,13 +189,11 @@ class IceRoute:
         """Centres of chunk k's floes: banded growth above ``banded_above``, else (or where
         that jams, if FIRE can reach C) FIRE with relocation."""
         if self.concentration > self.banded_above:
-            limit = self.packer.banded_max_seconds
-            if limit is None:
-                limit = max(60.0, BANDED_SECONDS_PER_FLOE * radius.size)
             try:
                 return pack_chunk_banded(
-                    radius, box=box, rng=rng, max_seconds=limit, obstacles=obstacles, start=start
-                )
+                    radius, box=box, rng=rng, max_seconds=self.packer.banded_limit_s(radius.size),
+                    obstacles=obstacles, start=start,
+                )  # fmt: skip
             except FloeflowError as err:
                 if self.concentration > ROUTE_FIRE_MAX_CONCENTRATION:
                     raise FloeflowError(

@@ -22,10 +22,9 @@ from floeflow.errors import FloeflowError
 from floeflow.ice.generators.base import Progress, new_seed
 from floeflow.ice.generators.growth import (
     HOP_TRIES,
-    JAM_DC,
-    JAM_EVENTS_PER_FLOE,
     RESCALE_EVERY,
     S_END,
+    JamWatch,
 )
 from floeflow.ice.kernels.growth import GROWTH_DONE, grow_disks
 from floeflow.ice.kernels.relocate import (
@@ -143,8 +142,7 @@ def grow_band(
         s = INSERT_SCALE
         events = 0
         chunk = 0
-        mark_events = 0
-        mark_c = c_now = float(np.sum(np.pi * (r0 + r_grow * s)[n_fixed:] ** 2)) / area
+        watch = JamWatch(n, float(np.sum(np.pi * (r0 + r_grow * s)[n_fixed:] ** 2)) / area)
         while True:
             status, s, n_ev, _, _ = grow_disks(
                 xs, ys, vx, vy, r_grow, r0, mass, mobile, s, S_END, rate, x_lo, x_hi, y_lo,
@@ -169,10 +167,8 @@ def grow_band(
                     f"pack: banded growth ran out of time growing the floes of "
                     f"{2 * radius_m[n_placed]:.3g} m (C = {c_now:.4f})."
                 )
-            if events - mark_events >= JAM_EVENTS_PER_FLOE * n:
-                if c_now - mark_c < JAM_DC:
-                    break  # jammed: the next, slower rate
-                mark_events, mark_c = events, c_now
+            if watch.jammed(events, c_now):
+                break  # the next, slower rate
     raise FloeflowError(
         f"pack: banded growth jammed growing the floes of {2 * radius_m[n_placed]:.3g} m "
         f"(at best C = {best_c:.4f}, ds/dt down to {BAND_RATES[-1]:g})."

@@ -30,6 +30,25 @@ per floe (1e6 events for the 805 floes of 10 m x 4 m at C = 0.84)."""
 JAM_DC = 1e-4
 
 
+class JamWatch:
+    """The jam rule of a growth attempt: jammed once C rose by less than JAM_DC over
+    JAM_EVENTS_PER_FLOE events per floe (checked at kernel-call ends)."""
+
+    def __init__(self, n_floes: int, c_start: float) -> None:
+        self._window = JAM_EVENTS_PER_FLOE * n_floes
+        self._events = 0
+        self._c = c_start
+
+    def jammed(self, events: int, c_now: float) -> bool:
+        """Whether the attempt is jammed after ``events`` events in all, at C = ``c_now``."""
+        if events - self._events < self._window:
+            return False
+        if c_now - self._c < JAM_DC:
+            return True
+        self._events, self._c = events, c_now
+        return False
+
+
 @dataclass(frozen=True)
 class GrowthProtocol:
     """One LS growth attempt: ds/dt [1 / time unit] (a disk of kinetic energy 1 moves one mean
@@ -91,7 +110,7 @@ def grow_to_full_size(
         seed = new_seed(rng)
         s = s_start
         events = 0
-        mark_events, mark_c = 0, concentration * s * s
+        watch = JamWatch(r.size, concentration * s * s)
         chunk = 0
         chunk_events = proto.chunk_events_per_floe * r.size
         while True:
@@ -119,10 +138,8 @@ def grow_to_full_size(
                     "allow more time (Packer(growth_max_seconds=...)), lower C, or enlarge the "
                     "domain."
                 )
-            if events - mark_events >= JAM_EVENTS_PER_FLOE * r.size:
-                if c_now - mark_c < JAM_DC:
-                    break  # jammed: the next, slower protocol
-                mark_events, mark_c = events, c_now
+            if watch.jammed(events, c_now):
+                break  # the next, slower protocol
         if progress is not None and attempt + 1 < len(ladder):
             progress(f"pack: growth jammed at C = {c_now:.4f}; retrying slower")
     raise FloeflowError(

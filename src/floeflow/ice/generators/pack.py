@@ -135,6 +135,13 @@ class Packer:
                 f"{self.banded_above}."
             )
 
+    def banded_limit_s(self, n_floes: int) -> float:
+        """Wall-time limit [s] of banded growth for ``n_floes`` floes: ``banded_max_seconds``,
+        or by default max(60 s, BANDED_SECONDS_PER_FLOE per floe)."""
+        if self.banded_max_seconds is not None:
+            return self.banded_max_seconds
+        return max(60.0, BANDED_SECONDS_PER_FLOE * n_floes)
+
     @property
     def max_concentration(self) -> float:
         return PACK_MAX_CONCENTRATION
@@ -266,9 +273,7 @@ class Packer:
         order = np.argsort(-r, kind="stable")
         rs = r[order]
         ends = size_bands(rs, BAND_SIZE_RATIO)
-        limit = self.banded_max_seconds
-        if limit is None:
-            limit = max(60.0, BANDED_SECONDS_PER_FLOE * n)
+        limit = self.banded_limit_s(n)
         deadline = time.perf_counter() + limit
         x = np.zeros(n)
         y = np.zeros(n)
