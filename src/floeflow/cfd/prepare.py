@@ -472,6 +472,18 @@ def _schemes(kind: CfdKind) -> dict[str, Any]:
     }
 
 
+PHI_SOLVER: dict[str, Any] = {
+    "solver": "GAMG",
+    "smoother": "DIC",
+    "tolerance": 1e-6,
+    "relTol": 0.01,
+}
+"""Solver of the velocity potential Phi (potentialFoam, the mesh gate of `floeflow cfd run`)."""
+
+POTENTIAL_FLOW: dict[str, Any] = {"nNonOrthogonalCorrectors": 3}
+"""potentialFoam's non-orthogonal correctors."""
+
+
 def _solution(kind: CfdKind) -> dict[str, Any]:
     smooth = {
         "solver": "smoothSolver",
@@ -505,6 +517,7 @@ def _solution(kind: CfdKind) -> dict[str, Any]:
                     "relTol": 0,
                 },
                 "p_rgh": {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-7, "relTol": 0.01},
+                "Phi": PHI_SOLVER,
                 "p_rghFinal": {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-7, "relTol": 0},
                 '"(U|k|omega).*"': smooth,
             },
@@ -522,12 +535,15 @@ def _solution(kind: CfdKind) -> dict[str, Any]:
                 "maxDeltaT": 1,
             },
             "relaxationFactors": {"equations": {'".*"': 1}},
+            "potentialFlow": POTENTIAL_FLOW,
         }
     return {
         "solvers": {
             "p": {"solver": "GAMG", "smoother": "GaussSeidel", "tolerance": 1e-7, "relTol": 0.05},
             '"(U|k|omega)"': smooth,
+            "Phi": PHI_SOLVER,
         },
+        "potentialFlow": POTENTIAL_FLOW,
         "SIMPLE": {
             "nNonOrthogonalCorrectors": 0,
             "consistent": True,

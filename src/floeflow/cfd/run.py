@@ -20,6 +20,7 @@ from pathlib import Path
 
 from floeflow.cfd.environment import OpenFoam, last_error
 from floeflow.cfd.forces import Convergence, ForceHistory, check_convergence, read_forces
+from floeflow.cfd.potential import potential_flow_gate
 from floeflow.cfd.prepare import CfdCaseInfo
 from floeflow.constants import WATER_DENSITY_KG_M3
 from floeflow.errors import FloeflowError
@@ -77,9 +78,9 @@ def _mesh(foam: OpenFoam, case: Path, info: CfdCaseInfo, progress: Progress, nic
         )
     steps.append(("snappyHexMesh", ["snappyHexMesh", "-overwrite"]))
     for i, (label, args) in enumerate(steps):
-        progress(f"mesh: {label}", i, len(steps) + 1)
+        progress(f"mesh: {label}", i, len(steps) + 2)
         foam.run(args, case, case / f"log.{label}", nice=nice)
-    progress("mesh: checkMesh", len(steps), len(steps) + 1)
+    progress("mesh: checkMesh", len(steps), len(steps) + 2)
     log = case / "log.checkMesh"
     foam.run(["checkMesh"], case, log, nice=nice)
     text = log.read_text(errors="replace")
@@ -89,6 +90,8 @@ def _mesh(foam: OpenFoam, case: Path, info: CfdCaseInfo, progress: Progress, nic
             f"checkMesh failed on the mesh of {case}: {'; '.join(failed) or 'see the log'}; "
             f"see {log}. Coarsen the free-surface cells (--surface-cell) or change --cells."
         )
+    progress("mesh: potentialFoam", len(steps) + 1, len(steps) + 2)
+    potential_flow_gate(foam, case, info, nice=nice)
     (case / MESH_DONE).write_text(text.split("Checking geometry")[0][-2000:])
 
 
