@@ -201,3 +201,32 @@ def test_case_openfoam_model_needs_its_source() -> None:
     assert c.flow.openfoam_case == "flow.nc"
     with pytest.raises(FloeflowError, match="only with"):
         case_from_dict({"flow": {"model": "waves", "openfoam_case": "flow.nc"}})
+
+
+def test_potential_verdict_passes_the_sphere_and_names_a_bad_cell() -> None:
+    from floeflow.cfd.potential import POTENTIAL_SPEED_LIMIT, potential_verdict
+
+    # potential flow past a sphere of radius a in a stream U along -x: at most 1.5 U, at the
+    # equator (Batchelor 1967, sec. 6.8), well under the gate's limit
+    rng = np.random.default_rng(3)
+    a, speed = 0.5, 1.7
+    r = a * (1.0 + rng.uniform(1e-4, 2.0, 4000))
+    d = rng.normal(size=(4000, 3))
+    d /= np.linalg.norm(d, axis=1)[:, None]
+    x = r[:, None] * d
+    stream = np.array([-speed, 0.0, 0.0])
+    ux = x @ stream
+    u = (
+        stream * (1.0 + 0.5 * a**3 / r[:, None] ** 3)
+        - 1.5 * a**3 * ux[:, None] * x / r[:, None] ** 5
+    )
+    good = potential_verdict(u, x, speed, Path("log.potentialFoam"))
+    assert good.bad_cells == 0
+    assert good.ratio == pytest.approx(1.5, rel=2e-3)
+    u[17] = [0.0, 0.0, 40.0 * speed]  # one cell whose velocity is not its fluxes'
+    bad = potential_verdict(u, x, speed, Path("log.potentialFoam"))
+    assert bad.bad_cells == 1 and bad.ratio == pytest.approx(40.0)
+    assert bad.worst_centre_m == pytest.approx(tuple(x[17]))
+    assert POTENTIAL_SPEED_LIMIT < 40.0
+    with pytest.raises(FloeflowError, match="NaN"):
+        potential_verdict(np.full((3, 3), np.nan), x[:3], speed, Path("log.potentialFoam"))

@@ -1,11 +1,13 @@
 """The OpenFOAM path end to end on a CI-sized case (about 40,000 cells, interFoam LTS, tens of
-iterations): meshed (checkMesh passes), run, killed and continued, imported, and sampled by the
-DEM's run set-up exactly as the embedded flow is. Needs OpenFOAM v1912 (scripts/test.sh installs
-the Debian package `openfoam`).
+iterations): meshed (checkMesh and the potential-flow gate pass), run, killed and continued,
+imported, and sampled by the DEM's run set-up exactly as the embedded flow is. Needs OpenFOAM
+v1912 (scripts/test.sh installs the Debian package `openfoam`).
 
-The mesh here is castellated (not snapped onto the hull): the snapped CI-sized mesh diverges in
-interFoam within a few iterations (see `test_a_diverging_run_stops_with_the_log_named`), so the
-resistance of this case is that of a stair-stepped hull and is not compared with ITTC-57.
+The mesh here is castellated (not snapped onto the hull): Debian 12's OpenFOAM build
+reconstructs cell velocities wrongly on non-orthogonal cells (`floeflow.cfd.potential`), so on
+that build the snapped mesh stops at the potential-flow gate
+(`test_the_snapped_mesh_is_gated_on_its_potential_flow`) and the resistance of this case is
+that of a stair-stepped hull, not compared with ITTC-57.
 """
 
 from __future__ import annotations
@@ -131,10 +133,41 @@ def test_the_run_setup_samples_the_imported_field(ran_case: Path, tmp_path: Path
 
 
 def test_a_diverging_run_stops_with_the_log_named(tmp_path: Path) -> None:
-    # the snapped CI-sized mesh blows up in the first iterations (a known limitation)
-    _prepare(tmp_path, iterations=30, snap=True)
+    # a deliberately broken case: water of negative viscosity (-1 m^2/s, anti-diffusion) on the
+    # castellated mesh; measured: the hull force passes the blow-up limit at iteration 5
+    from floeflow.cfd.dictionaries import set_entry
+
+    _prepare(tmp_path, iterations=30, snap=False)
+    set_entry(tmp_path / "constant" / "transportProperties", ("water", "nu"), -1.0)
     with pytest.raises(FloeflowError, match=r"diverged at iteration .*log\.interFoam"):
         run_case(tmp_path, nice=10, poll_s=0.3)
+
+
+def test_the_snapped_mesh_is_gated_on_its_potential_flow(tmp_path: Path) -> None:
+    from floeflow.cfd import OpenFoam
+    from floeflow.cfd.potential import POTENTIAL_SPEED_LIMIT, reconstruction_check
+
+    foam = OpenFoam.find("potentialFoam")
+    build = reconstruction_check(foam, tmp_path / "box", nice=10)
+    # the sheared box's potential flow is the uniform stream on any build (flux to the
+    # uncorrected non-orthogonal part of "limited 0.5", measured 3.2e-4)
+    assert build.flux_error < 1e-3
+    _prepare(tmp_path / "case", iterations=10, snap=True)
+    if build.ok:
+        from floeflow.cfd.run import _mesh
+
+        _mesh(foam, tmp_path / "case", CfdCaseInfo.read(tmp_path / "case"), lambda *a: None, 10)
+        assert (tmp_path / "case" / MESH_DONE).is_file()
+    else:
+        # Debian 12's build: the gate stops the run before interFoam, naming log and cause
+        # (measured on the snapped CI mesh: 516 m/s = 303 U, 691 cells above 5 U)
+        with pytest.raises(
+            FloeflowError,
+            match=rf"above {POTENTIAL_SPEED_LIMIT:g} U \(see .*log\.potentialFoam\).*"
+            "reconstructs cell velocities",
+        ):
+            run_case(tmp_path / "case", nice=10)
+        assert not (tmp_path / "case" / "log.interFoam").exists()
 
 
 def test_double_body_case_runs_and_imports_a_flat_surface(tmp_path: Path) -> None:
