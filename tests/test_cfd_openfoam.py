@@ -206,3 +206,20 @@ def test_an_mpi_run_decomposes_solves_and_reconstructs(tmp_path: Path) -> None:
     assert (tmp_path / "processor1").is_dir() and (tmp_path / "10" / "U").is_file()
     np.testing.assert_array_equal(result.forces.iteration, np.arange(1, 11))
     assert np.all(np.isfinite(result.forces.resistance_n))
+
+
+def test_cfd_check_reports_the_build(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from floeflow.cfd import OpenFoam
+    from floeflow.cfd.potential import reconstruction_check
+    from floeflow.cli.main import main
+
+    build = reconstruction_check(OpenFoam.find("potentialFoam"), tmp_path / "api", nice=10)
+    with pytest.raises(SystemExit) as exc:
+        main(["cfd", "check", "--dir", str(tmp_path / "cli")])
+    printed = capsys.readouterr()
+    assert f"velocity error {build.velocity_error:.3g}" in printed.out  # the same box, same build
+    if build.ok:
+        assert exc.value.code in (0, None)
+    else:
+        assert exc.value.code == 2
+        assert f"see {tmp_path / 'cli' / 'log.potentialFoam'}" in printed.err

@@ -102,6 +102,34 @@ def run(
     )
 
 
+@cfd_app.command("check")
+def check(
+    folder: Annotated[
+        Path | None, typer.Option("--dir", help="Scratch folder; default a temporary one.")
+    ] = None,
+) -> None:
+    """Check that this OpenFOAM build reconstructs a uniform stream on non-orthogonal cells."""
+    import tempfile
+
+    from floeflow.cfd import OpenFoam
+    from floeflow.cfd.potential import BROKEN_BUILD_HINT, reconstruction_check
+    from floeflow.errors import FloeflowError
+
+    foam = OpenFoam.find("potentialFoam")
+    with tempfile.TemporaryDirectory() as tmp:
+        result = reconstruction_check(foam, folder or Path(tmp) / "box")
+        typer.echo(
+            f"sheared box: flux error {result.flux_error:.2g}, velocity error "
+            f"{result.velocity_error:.3g} (of the stream speed)"
+        )
+        if not result.ok:
+            log = result.log if folder else "`floeflow cfd check --dir DIR` keeps the log"
+            raise FloeflowError(
+                BROKEN_BUILD_HINT.format(error=result.velocity_error, log=log) + "."
+            )
+    typer.echo("this OpenFOAM build reconstructs velocities correctly.")
+
+
 @cfd_app.command("import")
 def import_(
     case_dir: Annotated[Path, typer.Argument(help="An OpenFOAM case that has run.")],
