@@ -6,7 +6,9 @@ B/2 + 0.1 m from the centreplane with the embedded `waves` field; then, at Fr 0.
 case's R_ice with the OpenFOAM field against the embedded field on the same ice fields (same
 seeds). Writes ``cfd_kcs.json`` and ``cfd_kcs.png`` into the output folder, and the wall time and
 cell count of every OpenFOAM run. Hours on a workstation at the default 2 million cells; run it
-on a cluster node with --np.
+on a cluster node with --np. The mesh is snapped to the hull, so on Debian 12's OpenFOAM build
+(which reconstructs velocities wrongly on non-orthogonal cells; `floeflow cfd check`) it stops
+at the potential-flow gate of `floeflow cfd run` (docs/cfd.md); it has not been run.
 
     python validation/cfd_kcs.py [--out runs/cfd_kcs] [--cells 2000000] [--np 16]
         [--iterations 4000] [--duration 40]
