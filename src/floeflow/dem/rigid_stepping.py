@@ -24,6 +24,7 @@ from floeflow.dem.kernels.hydrostatics import submerged_part
 from floeflow.dem.kernels.polygon_geometry import polygon_lines
 from floeflow.dem.kernels.prism_hydrostatics import prism_submerged_part
 from floeflow.dem.kernels.rigid_types import (
+    AdvanceInputs,
     ContactParams,
     FlowAtFloes,
     HydroParams,
@@ -31,6 +32,7 @@ from floeflow.dem.kernels.rigid_types import (
     RigidArrays,
     RigidBodies,
     RigidTally,
+    StepPlan,
 )
 from floeflow.dem.polygon_model import regular_polygon_m
 from floeflow.dem.prism import polygon_quadrature
@@ -291,13 +293,13 @@ def advance_rigid(
                        np.zeros((len(model.hull_region_names), 3)))  # fmt: skip
     cp, hp = _params(model)
     hull: HullSdf = _NO_HULL if model.hull is None else model.hull
+    inputs = AdvanceInputs(_bodies(model), cp, hp, fl, hull, model.hull is not None, regions,
+                           ext_f, ext_t)  # fmt: skip
+    plan = StepPlan(0, False, int(n_steps), float(dt_s), int(fluid_every), nt)
     threads = numba.get_num_threads()
     numba.set_num_threads(nt)
     try:
-        pairs, err, at, floe = rigid_threads.advance_kernel(
-            _bodies(model), cp, hp, fl, hull, model.hull is not None, regions, st, pairs, ext_f,
-            ext_t, int(n_steps), float(dt_s), int(fluid_every), fresh, tally, nt,
-        )  # fmt: skip
+        pairs, err, at, floe = rigid_threads.advance_kernel(inputs, st, pairs, plan, fresh, tally)
     finally:
         numba.set_num_threads(threads)
     if err != rigid_step.ERR_NONE:

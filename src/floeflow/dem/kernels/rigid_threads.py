@@ -68,6 +68,7 @@ from floeflow.dem.kernels.rigid_step import (
     static_range,
 )
 from floeflow.dem.kernels.rigid_types import (
+    AdvanceInputs,
     ContactParams,
     FlowAtFloes,
     HydroParams,
@@ -75,6 +76,7 @@ from floeflow.dem.kernels.rigid_types import (
     RigidArrays,
     RigidBodies,
     RigidTally,
+    StepPlan,
 )
 from floeflow.dem.kernels.sync import patient_barrier
 
@@ -566,30 +568,27 @@ def step_error(w: StepWork, m: int, n: int, par: int, n_threads: int) -> tuple[i
 @njit(cache=True)
 def _thread_steps(
     t: int,
-    n_threads: int,
-    b: RigidBodies,
-    law: ContactParams,
-    hp: HydroParams,
-    flow: FlowAtFloes,
-    hull: HullSdf,
-    has_hull: bool,
-    regions: HullRegionGrid,
+    inp: AdvanceInputs,
     st: RigidArrays,
     pairs: PairList,
-    ext_f: F64,
-    ext_t: F64,
-    first_step: int,
-    at_contacts: bool,
-    n_steps: int,
-    dt: float,
-    fluid_every: int,
+    plan: StepPlan,
     tally: RigidTally,
     w: StepWork,
 ) -> None:
-    """Thread ``t``'s share of steps ``first_step``.. (module docstring); ``at_contacts``: that
-    step's kick and drift are done (the region re-entered after a list rebuild). Leaves, every
-    thread at the same point, after the last step (whose errors are left to the caller), on an
-    error or when the list needs a rebuild; ``w.exit`` (thread 0) says which."""
+    """Thread ``t``'s share of steps ``plan.first_step``.. (module docstring); with
+    ``plan.at_contacts`` that step's kick and drift are done (the region re-entered after a list
+    rebuild). Leaves, every thread at the same point, after the last step (whose errors are left
+    to the caller), on an error or when the list needs a rebuild; ``w.exit`` (thread 0) says
+    which."""
+    b = inp.bodies
+    law = inp.law
+    hp = inp.hydro
+    flow = inp.flow
+    has_hull = inp.has_hull
+    n_threads = plan.n_threads
+    n_steps = plan.n_steps
+    dt = plan.dt
+    fluid_every = plan.fluid_every
     n = b.radius.shape[0]
     m = pairs.pair_i.shape[0]
     combined = fluid_every == 1
@@ -598,8 +597,8 @@ def _thread_steps(
     lo = t * n // n_threads
     hi = (t + 1) * n // n_threads
     pending = False
-    step = first_step
-    skip = at_contacts
+    step = plan.first_step
+    skip = plan.at_contacts
     while step < n_steps:
         par = step & 1
         if not skip:
@@ -636,7 +635,7 @@ def _thread_steps(
         skip = False
         _pair_phase(t, n_threads, b, law, st, pairs, w, par, dt, True)
         if has_hull:
-            _hull_phase(t, n_threads, b, law, hull, regions, st, w, par, dt, True)
+            _hull_phase(t, n_threads, b, law, inp.hull, inp.regions, st, w, par, dt, True)
         if n_threads > 1:
             patient_barrier(w.bar, n_threads, SPINS)
         if t == 0:  # nobody writes the contacts' results until the next step's barrier
@@ -644,7 +643,8 @@ def _thread_steps(
         _gather(st, pairs, w, has_hull, lo, hi)
         if combined:
             static_range(b, hp, flow, st, w.slow, w.vol, lo, hi)
-        fast_range(b, hp, flow, st, ext_f, ext_t, w.vol, w.fast, lo, hi)
+        fast_range(b, hp, flow, st, inp.external_force, inp.external_torque, w.vol, w.fast, lo,
+                   hi)  # fmt: skip
         if combined:
             for i in range(lo, hi):
                 for a in range(6):
@@ -665,7 +665,6 @@ def _thread_steps(
 
 @njit(cache=True, parallel=True)
 def steps_region(
-    n_threads: int,
     b: RigidBodies,
     law: ContactParams,
     hp: HydroParams,
@@ -673,53 +672,42 @@ def steps_region(
     hull: HullSdf,
     has_hull: bool,
     regions: HullRegionGrid,
-    st: RigidArrays,
-    pairs: PairList,
     ext_f: F64,
     ext_t: F64,
-    first_step: int,
-    at_contacts: bool,
-    n_steps: int,
-    dt: float,
-    fluid_every: int,
+    st: RigidArrays,
+    pairs: PairList,
+    plan: StepPlan,
     tally: RigidTally,
     w: StepWork,
 ) -> None:
-    """`_thread_steps` on ``n_threads`` threads at once (one prange iteration per thread)."""
-    for t in prange(n_threads):
-        _thread_steps(
-            t, n_threads, b, law, hp, flow, hull, has_hull, regions, st, pairs, ext_f, ext_t,
-            first_step, at_contacts, n_steps, dt, fluid_every, tally, w,
-        )  # fmt: skip
+    """`_thread_steps` on ``plan.n_threads`` threads at once (one prange iteration per thread).
+
+    Takes the fields of `AdvanceInputs` one by one and builds it inside the loop: numba's
+    parallel loop (0.68) splits a named tuple it hands its threads into fields and must find
+    where each was defined, which fails for a named tuple read from a field of another
+    (`AdvanceInputs` as the argument: "scalar type ... given for non scalar argument")."""
+    for t in prange(plan.n_threads):
+        inp = AdvanceInputs(b, law, hp, flow, hull, has_hull, regions, ext_f, ext_t)
+        _thread_steps(t, inp, st, pairs, plan, tally, w)
 
 
 @njit(cache=True)
 def advance_kernel(
-    b: RigidBodies,
-    law: ContactParams,
-    hp: HydroParams,
-    flow: FlowAtFloes,
-    hull: HullSdf,
-    has_hull: bool,
-    regions: HullRegionGrid,
+    inp: AdvanceInputs,
     st: RigidArrays,
     pairs: PairList,
-    ext_f: F64,
-    ext_t: F64,
-    n_steps: int,
-    dt: float,
-    fluid_every: int,
+    plan: StepPlan,
     fresh: bool,
     tally: RigidTally,
-    nt: int,
 ) -> tuple[PairList, int, int, int]:
-    """``n_steps`` steps of size ``dt`` [s] (`floeflow.dem.kernels.rigid_step`), the state and
-    the tally changed in place, on ``nt`` threads (the result does not depend on ``nt``).
+    """Steps ``plan.first_step``..``plan.n_steps`` - 1 of size ``plan.dt`` [s]
+    (`floeflow.dem.kernels.rigid_step`), the state and the tally changed in place, on
+    ``plan.n_threads`` threads (the result does not depend on their number).
 
     The static fluid load (hydrostatics, the flow's inertia forces and gravity) is evaluated
-    every ``fluid_every`` steps and applied as two half kicks around each block of steps (the
-    multiple-time-step splitting r-RESPA, Tuckerman, Berne and Martyna 1992, J. Chem. Phys. 97,
-    1990: symplectic and time reversible for a conservative slow force); ``fluid_every`` = 1
+    every ``plan.fluid_every`` steps and applied as two half kicks around each block of steps
+    (the multiple-time-step splitting r-RESPA, Tuckerman, Berne and Martyna 1992, J. Chem. Phys.
+    97, 1990: symplectic and time reversible for a conservative slow force); ``fluid_every`` = 1
     evaluates it every step and kicks it with the contacts (plain velocity Verlet). Keep the
     block well below the contact period (tests/test_rigid_hydro.py: 5 ms blocks give the
     held-under force to 1e-6, 15 ms blocks bias it by 1.4 %).
@@ -729,33 +717,36 @@ def advance_kernel(
     blow-up (NaN, floe overlap beyond half a thickness, hull overlap beyond half a thickness,
     a floe centre inside the hull), the loop stopping at that step.
     """
+    b = inp.bodies
+    has_hull = inp.has_hull
+    n_steps = plan.n_steps
+    dt = plan.dt
+    nt = plan.n_threads
     n = b.radius.shape[0]
     m = pairs.pair_i.shape[0]
     w = new_work(pairs, n, nt)
     if fresh:
-        _pair_phase(0, 1, b, law, st, pairs, w, 0, dt, False)
+        _pair_phase(0, 1, b, inp.law, st, pairs, w, 0, dt, False)
         if has_hull:
-            _hull_phase(0, 1, b, law, hull, regions, st, w, 0, dt, False)
+            _hull_phase(0, 1, b, inp.law, inp.hull, inp.regions, st, w, 0, dt, False)
         _gather(st, pairs, w, has_hull, 0, n)
         err, floe = step_error(w, m, n, 0, 1)
         if err != ERR_NONE:
             return pairs, err, 0, floe
-    static_range(b, hp, flow, st, w.slow, w.vol, 0, n)
-    fast_range(b, hp, flow, st, ext_f, ext_t, w.vol, w.fast, 0, n)
-    if fluid_every == 1:  # one load, kicked with the contacts: velocity Verlet
+    static_range(b, inp.hydro, inp.flow, st, w.slow, w.vol, 0, n)
+    fast_range(b, inp.hydro, inp.flow, st, inp.external_force, inp.external_torque, w.vol,
+               w.fast, 0, n)  # fmt: skip
+    if plan.fluid_every == 1:  # one load, kicked with the contacts: velocity Verlet
         for i in range(n):
             for a in range(6):
                 w.fast[i, a] += w.slow[i, a]
-    step = 0
-    at_contacts = False
     while True:
         if nt == 1:
-            _thread_steps(0, 1, b, law, hp, flow, hull, has_hull, regions, st, pairs, ext_f,
-                          ext_t, step, at_contacts, n_steps, dt, fluid_every, tally,
-                          w)  # fmt: skip
+            _thread_steps(0, inp, st, pairs, plan, tally, w)
         else:
-            steps_region(nt, b, law, hp, flow, hull, has_hull, regions, st, pairs, ext_f, ext_t,
-                         step, at_contacts, n_steps, dt, fluid_every, tally, w)  # fmt: skip
+            steps_region(inp.bodies, inp.law, inp.hydro, inp.flow, inp.hull, has_hull,
+                         inp.regions, inp.external_force, inp.external_torque, st, pairs, plan,
+                         tally, w)  # fmt: skip
         step = w.exit[0]
         if w.exit[1] == EXIT_ERROR:
             return pairs, w.exit[2], step, w.exit[3]
@@ -764,7 +755,7 @@ def advance_kernel(
         pairs = build_list(st.position, b.bound_radius, pairs.skin, pairs)
         w = _relisted(w, pairs, n)
         m = pairs.pair_i.shape[0]
-        at_contacts = True
+        plan = StepPlan(step, True, n_steps, dt, plan.fluid_every, nt)
     if n_steps > 0:  # the last step's errors
         err, floe = step_error(w, m, n, (n_steps - 1) & 1, nt)
         if err != ERR_NONE:

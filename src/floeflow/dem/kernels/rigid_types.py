@@ -12,6 +12,9 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import NDArray
 
+from floeflow.dem.hull_region_grid import HullRegionGrid
+from floeflow.dem.hull_sdf import HullSdf
+
 F64 = NDArray[np.float64]
 I64 = NDArray[np.int64]
 I8 = NDArray[np.int8]
@@ -159,3 +162,41 @@ class RigidTally(NamedTuple):
     hull_contact_steps: I64
     counts: I64
     region_impulse: F64
+
+
+class AdvanceInputs(NamedTuple):
+    """What an `floeflow.dem.kernels.rigid_threads.advance_kernel` call holds fixed over its steps.
+
+    bodies : the floes; law : the contact law; hydro : water and drag coefficients; flow : the
+    flow at the floes; hull : the hull's signed distance (`floeflow.dem.hull_sdf.HullSdf`), read
+    only when has_hull; has_hull : whether the floes meet a hull; regions : the hull regions of
+    the contact points (`floeflow.dem.hull_region_grid.HullRegionGrid`); external_force,
+    external_torque : (n, 3) extra load, world axes, torque about the centre [N], [N m].
+    """
+
+    bodies: RigidBodies
+    law: ContactParams
+    hydro: HydroParams
+    flow: FlowAtFloes
+    hull: HullSdf
+    has_hull: bool
+    regions: HullRegionGrid
+    external_force: F64
+    external_torque: F64
+
+
+class StepPlan(NamedTuple):
+    """The steps of an `floeflow.dem.kernels.rigid_threads.advance_kernel` call.
+
+    first_step : the step the loop starts at (0 for a call; a thread region re-entered after a
+    list rebuild starts at the step it left); at_contacts : that step's kick and drift are done
+    (the re-entered region); n_steps : steps of the call; dt : step [s]; fluid_every : steps per
+    evaluation of the static fluid load (1: every step); n_threads : threads of the loop.
+    """
+
+    first_step: int
+    at_contacts: bool
+    n_steps: int
+    dt: float
+    fluid_every: int
+    n_threads: int
