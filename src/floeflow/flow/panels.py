@@ -20,6 +20,7 @@ import numpy as np
 from floeflow.errors import FloeflowError
 from floeflow.flow import kernels
 from floeflow.flow.base import FloatArray, HullLike
+from floeflow.flow.blas import one_blas_thread
 
 SUBDIVISION_RATIO = 2.0
 """Near panels are split until distance / longest edge exceeds this (centroid rule beyond)."""
@@ -44,6 +45,7 @@ class DoubleBodySolution:
     mirror_z: bool
 
     @classmethod
+    @one_blas_thread
     def solve(
         cls, triangles: FloatArray, *, mirror_y: bool = False, mirror_z: bool = False
     ) -> DoubleBodySolution:

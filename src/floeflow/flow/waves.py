@@ -23,6 +23,7 @@ from floeflow.constants import GRAVITY_M_S2, WATER_DENSITY_KG_M3, froude_to_spee
 from floeflow.errors import FloeflowError, require_positive
 from floeflow.flow import kelvin, kernels
 from floeflow.flow.base import FloatArray, FlowField, HullLike
+from floeflow.flow.blas import one_blas_thread
 from floeflow.flow.grid import SMALLEST_DEFAULT_FLOE_M, FlowGrid, KelvinGrid, choose_grid
 from floeflow.flow.gridded import GriddedFlow, fill_inside
 from floeflow.flow.panels import DoubleBodySolution, hull_panels
@@ -170,6 +171,7 @@ def near_hull_correction(
     return cu, cv
 
 
+@one_blas_thread
 def build_flow(
     hull: HullLike | None,
     *,

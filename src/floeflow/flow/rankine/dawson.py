@@ -53,6 +53,7 @@ from numpy.typing import NDArray
 from floeflow.constants import GRAVITY_M_S2, WATER_DENSITY_KG_M3
 from floeflow.errors import FloeflowError, require_positive
 from floeflow.flow.base import HullLike
+from floeflow.flow.blas import one_blas_thread
 from floeflow.flow.rankine import kernels
 from floeflow.flow.rankine.free_surface import (
     FreeSurfaceGrid,
@@ -465,6 +466,7 @@ _CacheKey = tuple[int, float, Resolution, float | None, BoundaryLayer | None, Li
 _CACHE: dict[_CacheKey, tuple[object, DawsonSolution]] = {}
 
 
+@one_blas_thread
 def solve_dawson(
     hull: HullLike,
     speed_m_s: float,
