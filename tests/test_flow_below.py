@@ -9,11 +9,13 @@ import math
 import numpy as np
 import pytest
 
+from floeflow.constants import GRAVITY_M_S2
 from floeflow.errors import FloeflowError
 from floeflow.flow import FlowField, GriddedFlow, UniformFlow, build_flow
 from floeflow.flow.grid import FlowGrid, KelvinGrid
 from floeflow.flow.subsurface import (
     SubsurfaceField,
+    below_and_pressure_acceleration,
     null_double_body,
     pressure_acceleration,
     wave_levels,
@@ -220,3 +222,30 @@ def test_pressure_acceleration_of_a_rigid_lid_is_the_lid_gradient(rigid_lid: Gri
     assert ahead[0, 0] > 0.0
     none = pressure_acceleration(UniformFlow(speed_m_s=1.0), x, y, -0.1 * np.ones_like(x))
     np.testing.assert_array_equal(none, 0.0)
+
+
+def test_one_packed_call_gives_the_seven_separate_samples_bit_for_bit(waves: GriddedFlow) -> None:
+    """The 6-DOF sampler's single ``sample_below_packed`` call over the floes and their
+    pressure-gradient stencils gives the values of a call for the floes plus six stencil calls
+    to the bit (each point is sampled on its own), at points near and below the Wigley bow,
+    some above z = 0 (the one-sided z difference)."""
+    rng = np.random.default_rng(3)
+    x, y = rng.uniform(-1.2, 1.3, 300), rng.uniform(-0.6, 0.6, 300)
+    z = rng.uniform(-0.15, 0.01, 300)
+    below, acc = below_and_pressure_acceleration(waves, x, y, z)
+    np.testing.assert_array_equal(below, waves.sample_below_packed(x, y, z))
+    h = 0.005
+    zs = np.minimum(z, 0.0)
+
+    def head(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+        return waves.sample_below_packed(a, b, c)[:, 3]
+
+    z_hi = np.minimum(zs + h, 0.0)
+    z_lo = z_hi - 2.0 * h
+    separate = np.c_[
+        (head(x + h, y, zs) - head(x - h, y, zs)) / (2.0 * h),
+        (head(x, y + h, zs) - head(x, y - h, zs)) / (2.0 * h),
+        (head(x, y, z_hi) - head(x, y, z_lo)) / (z_hi - z_lo),
+    ]
+    np.testing.assert_array_equal(acc, -GRAVITY_M_S2 * separate)
+    np.testing.assert_array_equal(pressure_acceleration(waves, x, y, z), acc)

@@ -87,7 +87,8 @@ class BelowSurfaceFlowSampler:
 
     The velocity (u, v, w) and -grad(p_dyn) / rho (`floeflow.flow.pressure_acceleration`) are
     sampled at each floe's centre, at its depth, so a floe pushed under the bow meets the flow
-    there; eta and its slope are footprint means at the surface, as in `SurfaceFlowSampler`.
+    there (one packed call, `floeflow.flow.subsurface.below_and_pressure_acceleration`); eta
+    and its slope are footprint means at the surface, as in `SurfaceFlowSampler`.
 
     Parameters
     ----------
@@ -103,16 +104,16 @@ class BelowSurfaceFlowSampler:
         self.flow = flow
 
     def __call__(self, model: RigidFloeModel, state: RigidFloeState) -> FlowAtFloes:
-        from floeflow.flow.subsurface import pressure_acceleration
+        from floeflow.flow.subsurface import below_and_pressure_acceleration
 
         at_surface = self.surface(model, state)
         x, y, z = (np.ascontiguousarray(state.position_m[:, k]) for k in range(3))
-        below = self.flow.sample_below_packed(x, y, z)
+        below, acceleration = below_and_pressure_acceleration(self.flow, x, y, z)
         return FlowAtFloes(
             np.ascontiguousarray(below[:, 0:3]),
             at_surface.elevation,
             at_surface.slope,
-            np.ascontiguousarray(pressure_acceleration(self.flow, x, y, z)),
+            np.ascontiguousarray(acceleration),
         )
 
 

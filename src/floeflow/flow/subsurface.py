@@ -485,17 +485,40 @@ def pressure_acceleration(
     in z one-sided where the upper point would be above z = 0. For a rigid lid at z = 0 its
     horizontal part is -g times the lid's head gradient (the surface sample's deta_dx, deta_dy).
     """
+    return below_and_pressure_acceleration(flow, x, y, z, step_m=step_m, below=False)[1]
+
+
+def below_and_pressure_acceleration(
+    flow: FlowField,
+    x: FloatArray,
+    y: FloatArray,
+    z: FloatArray,
+    *,
+    step_m: float = 0.005,
+    below: bool = True,
+) -> tuple[FloatArray, FloatArray]:
+    """``flow.sample_below_packed(x, y, z)`` (n, 4) (with ``below``, else (0, 4)) and
+    `pressure_acceleration` (n, 3) [m/s^2] at the points, from one ``sample_below_packed`` call
+    on the points and the six of each one's stencil (each point is sampled on its own, so the
+    values are those of seven separate calls)."""
     xs = np.asarray(x, dtype=np.float64).ravel()
     ys = np.asarray(y, dtype=np.float64).ravel()
     zs = np.minimum(np.asarray(z, dtype=np.float64).ravel(), 0.0)
     if not (math.isfinite(step_m) and step_m > 0.0):
         raise FloeflowError(f"step_m must be finite and > 0 [m], got {step_m!r}.")
-    out = np.empty((xs.size, 3))
     h = step_m
-    head = lambda a, b, c: flow.sample_below_packed(a, b, c)[:, 3]  # noqa: E731
-    out[:, 0] = (head(xs + h, ys, zs) - head(xs - h, ys, zs)) / (2.0 * h)
-    out[:, 1] = (head(xs, ys + h, zs) - head(xs, ys - h, zs)) / (2.0 * h)
     z_hi = np.minimum(zs + h, 0.0)
     z_lo = z_hi - 2.0 * h
-    out[:, 2] = (head(xs, ys, z_hi) - head(xs, ys, z_lo)) / (z_hi - z_lo)
-    return -GRAVITY_M_S2 * out
+    at = ([xs], [ys], [np.asarray(z, dtype=np.float64).ravel()]) if below else ([], [], [])
+    px = np.concatenate([*at[0], xs + h, xs - h, xs, xs, xs, xs])
+    py = np.concatenate([*at[1], ys, ys, ys + h, ys - h, ys, ys])
+    pz = np.concatenate([*at[2], zs, zs, zs, zs, z_hi, z_lo])
+    n = xs.size
+    sample = flow.sample_below_packed(px, py, pz)
+    k = n if below else 0
+    head = sample[k:, 3]
+    out = np.empty((n, 3))
+    out[:, 0] = (head[0:n] - head[n : 2 * n]) / (2.0 * h)
+    out[:, 1] = (head[2 * n : 3 * n] - head[3 * n : 4 * n]) / (2.0 * h)
+    out[:, 2] = (head[4 * n : 5 * n] - head[5 * n : 6 * n]) / (z_hi - z_lo)
+    return sample[:k], -GRAVITY_M_S2 * out
