@@ -115,3 +115,24 @@ def test_the_default_inlet_grows_with_concentration_and_a_given_one_stays() -> N
     assert default_inlet_m(1.0, 0.3) == 2.0  # at least 2 m for a small ship
     given = resolve_case(load_case(None, ["ice.concentration=0.7", "window.ahead=3.0"]))
     assert given.case.window.ahead == 3.0
+
+
+def test_the_panel_near_field_is_a_waves_key_and_keeps_earlier_identities() -> None:
+    """``flow.near_field = "panel"`` selects the panel near field of the waves model; with
+    the rigid lid it is refused, and a thin-ship case hashes as before the key existed."""
+    import hashlib
+    import json
+
+    from floeflow.case import case_sha256
+
+    assert load_case(None, ["flow.near_field=panel"]).flow.near_field == "panel"
+    with pytest.raises(FloeflowError, match=r'flow.near_field = "panel".*flow.model = "rigid-lid"'):
+        load_case(None, ["flow.model=rigid-lid", "flow.near_field=panel"])
+    case = load_case(None, ["flow.model=rigid-lid"])
+    data = case.model_dump(mode="json")
+    del data["flow"]["near_field"]
+    del data["ice"]["shape"]
+    assert (
+        case_sha256(case) == hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
+    )
+    assert case_sha256(load_case(None, ["flow.near_field=panel"])) != case_sha256(load_case(None))

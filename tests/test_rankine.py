@@ -468,3 +468,82 @@ def test_wave_cut_recovers_havelock_resistance_of_a_synthetic_kelvin_spectrum(wi
 def test_unknown_free_surface_condition_is_refused_with_the_choices(wigley) -> None:
     with pytest.raises(FloeflowError, match="streamline"):
         solve_dawson(wigley, speed(0.3), resolution=COARSE, free_surface_condition="dawson")
+
+
+def test_near_field_fallback_shrinks_the_free_surface_and_says_what_it_used(
+    wigley: Hull,
+) -> None:
+    """Where the budget gives fewer than the minimum panels per wavelength on the default
+    extent, the near field is solved on a free surface shrunk towards the hull that does give
+    them, and the flow's ``near_field`` attribute names the panels per wavelength and extent."""
+    from floeflow.flow import build_flow
+    from floeflow.flow.rankine.near_field import (
+        BLEND_LPP,
+        SMALLEST_EXTENT,
+        near_field_resolution,
+    )
+
+    low = Resolution(panels_per_wavelength=12.0, max_free_surface_panels=600)
+    u = speed(0.15)  # 0.55 m waves on the 4 m hull
+    assert panels_per_wavelength(wigley, u, low) < low.min_panels_per_wavelength
+    chosen = near_field_resolution(wigley, u, low)
+    assert chosen is not None
+    assert SMALLEST_EXTENT <= chosen.extent_factor < 1.0
+    r = chosen.resolution
+    assert (r.upstream_lpp, r.downstream_lpp, r.side_lpp) == pytest.approx(
+        (0.4 * chosen.extent_factor, 1.0 * chosen.extent_factor, 0.8 * chosen.extent_factor)
+    )
+    assert chosen.blend_lpp == pytest.approx(BLEND_LPP * chosen.extent_factor)
+    grid = free_surface_grid(wigley, u, r)
+    assert grid.n_panels <= low.max_free_surface_panels
+    assert grid.panels_per_wavelength >= low.min_panels_per_wavelength
+    # the first extent that fits: one step larger does not give the minimum
+    larger = Resolution(
+        panels_per_wavelength=12.0,
+        max_free_surface_panels=600,
+        upstream_lpp=r.upstream_lpp / 0.9,
+        downstream_lpp=r.downstream_lpp / 0.9,
+        side_lpp=r.side_lpp / 0.9,
+    )
+    assert panels_per_wavelength(wigley, u, larger) < low.min_panels_per_wavelength
+    said = chosen.describe(low)
+    assert said.startswith("panel (") and f"{grid.panels_per_wavelength:.1f} panels" in said
+    # a resolution that fits as asked is named plainly; slower waves than the smallest extent
+    # can carry keep the thin-ship near field
+    assert near_field_resolution(wigley, speed(0.30), COARSE).describe(COARSE) == "panel"
+    assert near_field_resolution(wigley, speed(0.05), low) is None
+
+    flow = build_flow(wigley, froude=0.15, near_field="panel", panel_resolution=low)
+    assert flow.attrs is not None and flow.attrs["near_field"] == said
+    s = flow.sample(np.array([0.5 * L + 0.02]), np.array([0.0]))
+    assert np.isfinite(s.eta[0])
+    unresolved = build_flow(
+        wigley, froude=0.05, near_field="panel", panel_resolution=low, spacing_m=0.05
+    )
+    assert unresolved.attrs is not None
+    assert unresolved.attrs["near_field"] == "thin-ship (panel unresolved)"
+
+
+def test_square_rows_reach_the_cut_and_widen_beyond_it(wigley: Hull) -> None:
+    """``square_rows_lpp``: rows at most one panel length wide out to that distance from the
+    centreline (midship), then growing as before; the default grid's rows there are wider."""
+    u = speed(0.30)
+    base = Resolution(panels_per_wavelength=12.0, max_free_surface_panels=4000)
+    square = Resolution(
+        panels_per_wavelength=12.0, max_free_surface_panels=4000, square_rows_lpp=0.3
+    )
+    with pytest.raises(FloeflowError, match="square_rows_lpp must be >= 0"):
+        Resolution(square_rows_lpp=-0.1)
+    for res, widest_inside in ((square, 1.0 + 1e-9), (base, None)):
+        g = free_surface_grid(wigley, u, res)
+        mid = int(np.argmin(np.abs(g.nodes[:, 0, 0])))  # the station nearest midship
+        y = g.nodes[mid, :, 1]
+        width = np.diff(y) / g.panel_length_m  # row widths over the panel length
+        inner = y[:-1] < 0.3 * L
+        if widest_inside is not None:
+            # the rows scale with the local width (width - Y) / (width - B/2): at midship 1
+            assert width[inner].max() <= widest_inside
+            assert width[~inner].max() > 2.0  # growing towards max_aspect beyond the cut
+            assert width[~inner].max() <= res.max_aspect + 1e-9
+        else:
+            assert width[inner].max() > 1.5

@@ -15,7 +15,11 @@ Writes ``rankine_kcs.json``, ``rankine_kcs_resistance.png`` and ``rankine_kcs_pr
 
     python validation/rankine_kcs.py [--out docs/validation] [--measured FILE]
         [--ppw 18] [--rows 10] [--max-panels 6000] [--boundary-layer]
-        [--condition streamline|grid-line]
+        [--condition streamline|grid-line] [--froude 0.195,0.26] [--square-rows 0.3]
+
+``--square-rows LPP`` keeps the free-surface rows square out to LPP from the centreline
+(`Resolution.square_rows_lpp`: the diverging waves reach a cut there over rows that resolve
+them); ``--froude`` runs a subset of the speeds.
 
 Each row also carries the longitudinal wave cut at y = 0.15 and 0.3 Lpp
 (`DawsonSolution.wave_cut_resistance_n`).
@@ -65,6 +69,15 @@ def main() -> None:
         choices=("streamline", "grid-line"),
         help="free-surface condition (solve_dawson's free_surface_condition)",
     )
+    ap.add_argument(
+        "--froude",
+        type=lambda t: tuple(float(v) for v in t.split(",")),
+        default=FROUDE,
+        help="comma-separated Froude numbers (default the five of case 2.1)",
+    )
+    ap.add_argument(
+        "--square-rows", type=float, default=0.0, help="square rows out to this y [Lpp]"
+    )
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     hull = Hull.kcs(scale=31.5994)
@@ -75,12 +88,13 @@ def main() -> None:
         max_free_surface_panels=args.max_panels,
         panels_per_wavelength=args.ppw,
         hull_panels_z=args.rows,
+        square_rows_lpp=args.square_rows,
     )
     bl = BoundaryLayer(kinematic_viscosity_m2_s=WATER.kinematic_viscosity_m2_s)
     bl = bl if args.boundary_layer else None
     rows = []
     profile: list[list[float]] = []
-    for fr in FROUDE:
+    for fr in args.froude:
         u = fr * math.sqrt(GRAVITY_M_S2 * lpp)
         q = 0.5 * rho * u * u * s
         cf = float(ittc57_cf(np.array([u * lpp / WATER.kinematic_viscosity_m2_s]))[0])
@@ -108,7 +122,7 @@ def main() -> None:
                 cw_cut_030=sol.wave_cut_resistance_n(0.3 * lpp, rho) / q,
                 time_s=sol.timings_s["total"],
             )
-            if fr == FROUDE[-1]:
+            if fr == args.froude[-1]:
                 x, zeta = sol.wave_profile()
                 profile = [list(x / lpp), list(2.0 * GRAVITY_M_S2 * zeta / u**2)]
         rows.append(row)
@@ -125,17 +139,22 @@ def main() -> None:
                 "rows": rows,
                 "profile_fr026": profile,
                 "form_factor": KCS_FORM_FACTOR,
-                "resolution": {"ppw": args.ppw, "rows": args.rows, "budget": args.max_panels},
+                "resolution": {
+                    "ppw": args.ppw,
+                    "rows": args.rows,
+                    "budget": args.max_panels,
+                    "square_rows_lpp": args.square_rows,
+                },
                 "condition": args.condition,
                 "boundary_layer": args.boundary_layer,
                 "measured_ct_on_s": None if measured is None else measured.tolist(),
             }
         )
     )
-    plot(rows, profile, measured, args.out)
+    plot(rows, profile, measured, args.out, args.froude[-1])
 
 
-def plot(rows, profile, measured, out: Path) -> None:
+def plot(rows, profile, measured, out: Path, profile_froude: float = 0.26) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -172,7 +191,7 @@ def plot(rows, profile, measured, out: Path) -> None:
     plt.close(fig)
     if profile:
         fig, ax = plt.subplots(figsize=(7, 3.5))
-        ax.plot(profile[0], profile[1], "b-", label="panels, Fr 0.26")
+        ax.plot(profile[0], profile[1], "b-", label=f"panels, Fr {profile_froude:g}")
         ax.set_xlabel("x / Lpp (bow at +0.5)")
         ax.set_ylabel("2 g zeta / U^2")
         ax.set_title("KCS: computed wave profile on the hull (no measurement available here)")

@@ -128,6 +128,12 @@ class FlowConfig(_Section):
         description='model = "openfoam": an OpenFOAM case folder that has run (written by '
         "`floeflow cfd prepare`) or the flow.nc written by `floeflow cfd import`",
     )
+    near_field: Literal["thin-ship", "panel"] = Field(
+        "thin-ship",
+        description='model = "waves": the field near the hull, "thin-ship" (the double body '
+        'plus the thin ship\'s Kelvin waves) or "panel" (the Rankine-source panel solution '
+        "with Dawson's free surface, `floeflow.flow.rankine`; docs/flow.md)",
+    )
 
     @model_validator(mode="after")
     def _openfoam_needs_a_case(self) -> FlowConfig:
@@ -135,6 +141,12 @@ class FlowConfig(_Section):
             raise ValueError('flow.model = "openfoam" needs flow.openfoam_case = DIR or flow.nc')
         if self.model != "openfoam" and self.openfoam_case:
             raise ValueError('flow.openfoam_case is used only with flow.model = "openfoam"')
+        if self.near_field == "panel" and self.model != "waves":
+            raise ValueError(
+                f'flow.near_field = "panel" is the wave solution near the hull, for flow.model = '
+                f'"waves"; flow.model = "{self.model}" takes no near field (drop the key or '
+                'set it to "thin-ship")'
+            )
         return self
 
 

@@ -154,7 +154,10 @@ def case_to_toml(case: Case) -> str:
     return tomli_w.dumps(data)
 
 
-LATER_KEYS: tuple[tuple[str, str, Any], ...] = (("ice", "shape", "disk"),)
+LATER_KEYS: tuple[tuple[str, str, Any], ...] = (
+    ("ice", "shape", "disk"),
+    ("flow", "near_field", "thin-ship"),
+)
 """(section, key, default) of case keys added after runs were first written: at that default
 the run is the one an earlier floeflow made, and `case_sha256` leaves the key out."""
 

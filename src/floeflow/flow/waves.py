@@ -210,9 +210,11 @@ def build_flow(
         `sample_below`; `floeflow.flow.subsurface`); default False (surface only, as before).
     near_field : "thin-ship" (default) or "panel": in `waves` mode, the Rankine-source panel
         solution with Dawson's free surface (`floeflow.flow.rankine`) replaces the field near
-        the hull, cross-faded into the FFT field (`floeflow.flow.rankine.near_field`); where
-        the panels cannot resolve the waves the thin-ship field is kept and ``attrs
-        ["near_field"]`` says so.
+        the hull, cross-faded into the FFT field (`floeflow.flow.rankine.near_field`). Where
+        the budget gives fewer panels per wavelength than the minimum, the free surface is
+        shrunk towards the hull (`near_field_resolution`) and ``attrs["near_field"]`` names the
+        panels per wavelength and the extent used; where even that fails the thin-ship field is
+        kept and the attribute says so.
     panel_resolution : a `floeflow.flow.rankine.Resolution` for the panel near field.
     """
     if mode not in MODES:
@@ -273,14 +275,16 @@ def build_flow(
     eta = head if mode == "waves" else np.zeros_like(u)
     used: str = near_field
     if near_field == "panel":
-        from floeflow.flow.rankine import Resolution, panels_per_wavelength, solve_dawson
-        from floeflow.flow.rankine.near_field import panel_surface_on_grid
+        from floeflow.flow.rankine import Resolution, solve_dawson
+        from floeflow.flow.rankine.near_field import near_field_resolution, panel_surface_on_grid
 
         res = panel_resolution if isinstance(panel_resolution, Resolution) else Resolution()
-        if panels_per_wavelength(hull, U, res) >= res.min_panels_per_wavelength:
-            say("Rankine panels (Dawson)")
-            sol = solve_dawson(hull, U, resolution=res)
-            pu, pv, peta, w = panel_surface_on_grid(sol, grid)
+        chosen = near_field_resolution(hull, U, res)
+        if chosen is not None:
+            used = chosen.describe(res)
+            say(f"Rankine panels (Dawson): {used}")
+            sol = solve_dawson(hull, U, resolution=chosen.resolution)
+            pu, pv, peta, w = panel_surface_on_grid(sol, grid, blend_lpp=chosen.blend_lpp)
             u = w * pu + (1.0 - w) * u
             v = w * pv + (1.0 - w) * v
             eta = w * peta + (1.0 - w) * eta

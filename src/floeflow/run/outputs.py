@@ -74,6 +74,8 @@ def write_seed_outputs(
     series = with_running_resistance(series, setup.transient_s)
     est = resistance_estimate(series, setup.transient_s)
     summary = seed_summary(setup, est, r_water_n, series, wall_s, seed, rec, __version__)
+    # what the flow used near the hull (a panel fallback names its resolution here)
+    summary["near_field"] = str((getattr(flow, "attrs", None) or {}).get("near_field", "none"))
     series.attrs.update(
         {
             "case_toml": case_to_toml(case),

@@ -258,6 +258,7 @@ def build_flow_field(setup: RunSetup, progress: Callable[[str], None] | None = N
         smallest_floe_m=float(setup.fsd.min_diameter_m),
         progress=progress,
         below_surface=setup.case.dem.model == "6dof",
+        near_field=setup.case.flow.near_field,
     )
 
 

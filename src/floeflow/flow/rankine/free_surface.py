@@ -72,6 +72,11 @@ class Resolution:
         First row width next to the hull over the panel length (default 0.5).
     max_aspect : float
         Largest row width over the panel length far from the hull (default 2.5).
+    square_rows_lpp : float
+        Distance from the centreline [Lpp] out to which rows are at most one panel length
+        wide (aspect 1; beyond it they grow to ``max_aspect``): square panels out to a
+        longitudinal wave cut, so the diverging waves reach it over rows that resolve them
+        across. Default 0: the growth rule everywhere.
     upstream_points : int
         Points of the upstream operator (`floeflow.flow.rankine.operators`): 3 (default,
         second order, stable on every grid tried) or 4 (third order, less damping of the far
@@ -90,6 +95,7 @@ class Resolution:
     end_refinement: float = 1.0
     first_row_fraction: float = 0.5
     max_aspect: float = 2.5
+    square_rows_lpp: float = 0.0
     upstream_points: int = 3
 
     def __post_init__(self) -> None:
@@ -100,6 +106,11 @@ class Resolution:
         for name in ("panels_per_wavelength", "upstream_lpp", "downstream_lpp", "side_lpp"):
             if not (getattr(self, name) > 0.0):
                 raise FloeflowError(f"Resolution.{name} must be > 0, got {getattr(self, name)!r}.")
+        if not (0.0 <= self.square_rows_lpp < math.inf):
+            raise FloeflowError(
+                f"Resolution.square_rows_lpp must be >= 0 (0: no square rows), got "
+                f"{self.square_rows_lpp!r}."
+            )
         if self.max_free_surface_panels < 100:
             raise FloeflowError(
                 "Resolution.max_free_surface_panels must be >= 100, got "
@@ -243,13 +254,17 @@ def _x_nodes(
     return np.interp(np.linspace(0.0, 1.0, n + 1), cdf, xs), float(np.mean(d))
 
 
-def _eta_nodes(width: float, h: float, first: float, max_aspect: float) -> FloatArray:
-    """Row edges 0 .. 1 (fraction of ``width``) from a first row ``first`` h growing 15 %."""
+def _eta_nodes(
+    width: float, h: float, first: float, max_aspect: float, square_m: float = 0.0
+) -> FloatArray:
+    """Row edges 0 .. 1 (fraction of ``width``) from a first row ``first`` h growing 15 %, to
+    at most ``max_aspect`` h, and to at most h while the edge lies within ``square_m``."""
     edges = [0.0]
     dy = first * h
     while edges[-1] < width:
         edges.append(edges[-1] + dy)
-        dy = min(dy * 1.15, max_aspect * h)
+        cap = (min(1.0, max_aspect) if edges[-1] < square_m else max_aspect) * h
+        dy = min(dy * 1.15, cap)
     e = np.asarray(edges)
     return e / e[-1]
 
@@ -299,7 +314,13 @@ def _panel_length(
     _, mean_d = _x_nodes(x0, x1, 10, ends, 0.05 * lpp, res.end_refinement)
     for _ in range(200):
         nx = max(8, math.ceil((x1 - x0) * mean_d / h))
-        eta = _eta_nodes(width - half_beam, h, res.first_row_fraction, res.max_aspect)
+        eta = _eta_nodes(
+            width - half_beam,
+            h,
+            res.first_row_fraction,
+            res.max_aspect,
+            res.square_rows_lpp * lpp - half_beam,
+        )
         if nx * (eta.size - 1) <= res.max_free_surface_panels:
             return h, nx, eta
         h *= 1.02 * math.sqrt(nx * (eta.size - 1) / res.max_free_surface_panels)
