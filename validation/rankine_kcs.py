@@ -16,6 +16,7 @@ Writes ``rankine_kcs.json``, ``rankine_kcs_resistance.png`` and ``rankine_kcs_pr
     python validation/rankine_kcs.py [--out docs/validation] [--measured FILE]
         [--ppw 18] [--rows 10] [--max-panels 6000] [--boundary-layer]
         [--condition streamline|grid-line] [--froude 0.195,0.26] [--square-rows 0.3]
+        [--upstream-points 3|4]
 
 ``--square-rows LPP`` keeps the free-surface rows square out to LPP from the centreline
 (`Resolution.square_rows_lpp`: the diverging waves reach a cut there over rows that resolve
@@ -78,6 +79,13 @@ def main() -> None:
     ap.add_argument(
         "--square-rows", type=float, default=0.0, help="square rows out to this y [Lpp]"
     )
+    ap.add_argument(
+        "--upstream-points",
+        type=int,
+        default=3,
+        choices=(3, 4),
+        help="points of the upstream operator (Resolution.upstream_points)",
+    )
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     hull = Hull.kcs(scale=31.5994)
@@ -89,6 +97,7 @@ def main() -> None:
         panels_per_wavelength=args.ppw,
         hull_panels_z=args.rows,
         square_rows_lpp=args.square_rows,
+        upstream_points=args.upstream_points,
     )
     bl = BoundaryLayer(kinematic_viscosity_m2_s=WATER.kinematic_viscosity_m2_s)
     bl = bl if args.boundary_layer else None
@@ -144,6 +153,7 @@ def main() -> None:
                     "rows": args.rows,
                     "budget": args.max_panels,
                     "square_rows_lpp": args.square_rows,
+                    "upstream_points": args.upstream_points,
                 },
                 "condition": args.condition,
                 "boundary_layer": args.boundary_layer,
