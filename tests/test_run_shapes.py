@@ -141,7 +141,6 @@ def test_outlines_of_all_floes_equal_each_floes_outline() -> None:
     [
         (["ice.shape=circle"], r"floe shape 'circle' is not known; write \"disk\", \"square\""),
         (["ice.shape=polygon:2"], "N >= 3"),
-        (["ice.shape=square", "dem.model=6dof"], "does not stream prisms"),
     ],
 )
 def test_a_bad_shape_is_refused_naming_it(overrides: list[str], message: str) -> None:

@@ -153,7 +153,9 @@ def _polygon_simulation(
 
 def _new_rigid_simulation(setup: RunSetup, flow: FlowField, seed: int) -> RigidSimulation:
     """The 6-DOF run of the case: an empty window that the ice route fills, the hull's distance
-    grid with its bow / sides / bottom labels, and the flow below the surface at the floes."""
+    grid with its bow / sides / bottom labels, and the flow below the surface at the floes;
+    polygon floes (``ice.shape`` not a disk) as prisms of that shape streamed from the shaped
+    route (`floeflow.dem.rigid_window`)."""
     from floeflow.dem import (
         IceWindow,
         RigidFloeModel,
@@ -162,10 +164,12 @@ def _new_rigid_simulation(setup: RunSetup, flow: FlowField, seed: int) -> RigidS
         WindowDomain,
     )
     from floeflow.dem.hull_regions import REGION_NAMES
+    from floeflow.dem.polygon_window import PolygonIceWindow
     from floeflow.dem.rigid_hydro import RigidHydroCoefficients
     from floeflow.dem.rigid_simulation import BelowSurfaceFlowSampler
     from floeflow.dem.rigid_window import RigidIceWindow
     from floeflow.hydro import HydroCoefficients
+    from floeflow.ice import parse_shape
     from floeflow.ice.fsd import area_to_diameter_m
 
     case = setup.case
@@ -177,23 +181,34 @@ def _new_rigid_simulation(setup: RunSetup, flow: FlowField, seed: int) -> RigidS
         side_walls=False,
         route_offset_m=-setup.window_x_max_m,
     )
-    window = RigidIceWindow(
+    shape = parse_shape(case.ice.shape)
+    planar = (
         IceWindow(domain, build_route(setup, seed), thickness_m=case.ice.thickness)
+        if shape.is_disk
+        else PolygonIceWindow(
+            domain, build_shaped_route(setup, seed), shape, thickness_m=case.ice.thickness
+        )
     )
+    window = RigidIceWindow(planar)
     sdf, regions = build_hull_contact(setup)
     h = case.hydro
-    empty = RigidFloeModel.from_disks(
-        radius_m=np.zeros(0),
-        thickness_m=case.ice.thickness,
-        hydro=RigidHydroCoefficients(
+    template: dict[str, Any] = {
+        "radius_m": np.zeros(0),
+        "thickness_m": case.ice.thickness,
+        "hydro": RigidHydroCoefficients(
             horizontal=HydroCoefficients(
                 form_drag=h.form_drag, skin_drag=h.skin_drag, added_mass=h.added_mass
             )
         ),
-        contact=setup.contact,
-        hull=sdf,
-        hull_regions=regions,
-        hull_region_names=REGION_NAMES,
+        "contact": setup.contact,
+        "hull": sdf,
+        "hull_regions": regions,
+        "hull_region_names": REGION_NAMES,
+    }
+    empty = (
+        RigidFloeModel.from_disks(**template)
+        if shape.is_disk
+        else RigidFloeModel.from_prisms(shape.sides, **template)
     )
     state = RigidFloeState(position_m=np.zeros((0, 3)))
     return RigidSimulation(
@@ -335,16 +350,25 @@ def simulate_seed(
 
 
 def _add_frame(rec: Recorder, sim: Simulation | RigidSimulation) -> None:
-    """A snapshot of the floes if one is due: polygon floes with their outlines."""
-    from floeflow.dem import FloeState, PolygonFloeModel
+    """A snapshot of the floes if one is due: polygon floes and prisms with their outlines
+    (prisms at their heading, `floeflow.dem.prism_plan`) and circumradii."""
+    from floeflow.dem import FloeState, PolygonFloeModel, RigidFloeModel, RigidFloeState
+    from floeflow.dem.prism_plan import prism_outlines_m
 
     st, model = sim.state, sim.model
     if not rec.frame_due(st.time_s):
         return
     outline = None
+    radius = model.radius_m
     if isinstance(model, PolygonFloeModel) and isinstance(st, FloeState):
         outline = model.outlines_m(st.position_m, st.yaw_rad)
-    rec.add_frame(st.time_s, st.position_m, model.radius_m, outline)
+    elif isinstance(model, RigidFloeModel) and isinstance(st, RigidFloeState):
+        if model.prism_sides:
+            outline = prism_outlines_m(
+                model.prism_sides, model.radius_m, st.position_m, st.orientation
+            )
+            radius = model.outer_radius_m
+    rec.add_frame(st.time_s, st.position_m, radius, outline)
 
 
 def _resume_dir(seed_dir: Path) -> Path:

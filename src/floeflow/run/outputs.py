@@ -79,6 +79,7 @@ def write_seed_outputs(
             "case_toml": case_to_toml(case),
             "floeflow_version": __version__,
             "seed": seed,
+            "ice_shape": case.ice.shape,
             "R_ice_N": summary["R_ice_N"],
             "R_ice_ci95_N": summary["R_ice_ci95_N"],
             "averaging_start_s": setup.transient_s,

@@ -146,13 +146,6 @@ def resolve_case(case: Case) -> RunSetup:
             f"ice.field_width = {width:g} m is smaller than the largest floe "
             f"({fsd.max_diameter_m:.3g} m); widen the route or scale the floes down."
         )
-    if case.dem.model == "6dof" and case.ice.shape != "disk":
-        raise FloeflowError(
-            f'ice.shape = "{case.ice.shape}" with dem.model = "6dof": the 6-DOF run does not '
-            "stream prisms from a shaped route yet (the prisms themselves: "
-            'floeflow.dem.RigidFloeModel.from_prisms); use dem.model = "planar" (polygon '
-            'floes) or ice.shape = "disk".'
-        )
     if case.dem.model == "6dof" and case.window.side_walls:
         raise FloeflowError(
             'window.side_walls = true with dem.model = "6dof": the 6-DOF floes have no tank '
