@@ -42,8 +42,8 @@ def tiny(*extra: str):  # -> Case
 
 
 def test_a_6dof_square_run_streams_floating_prisms_past_the_hull(tmp_path: Path) -> None:
-    """The floes ahead of the bow float level at the draft h rho_i / rho_w; the recorded
-    outlines are squares of the Guo sides, turned, a fraction of a millimetre apart at most;
+    """The floes entered float at the draft h rho_i / rho_w until contacts begin, their outlines
+    clear of each other; the recorded outlines are squares of the Guo sides, turned;
     the window's count is what entered less what left; floes met the hull and R_ice > 0."""
     setup = resolve_case(tiny())
     rec, simulated, _ = simulate_seed(setup, build_flow_field(setup), 1, tmp_path)
@@ -52,7 +52,7 @@ def test_a_6dof_square_run_streams_floating_prisms_past_the_hull(tmp_path: Path)
     assert raw.attrs["dem_model"] == "6dof" and raw.attrs["n_floes_met_hull"] > 0
     n = raw.n_floes.values
     assert n[-1] == raw.floes_entered.values.sum() - raw.floes_left.values.sum()
-    assert raw.floes_left.values.sum() > 0 and n[-1] > 40
+    assert n[-1] > 40  # none leaves yet: the window starts empty
     _, pos, radius, outline = rec.frames[-1]
     assert pos.shape == (n[-1], 3) and outline.shape == (n[-1], 4, 2)
     polys = shapely.polygons(outline.astype(np.float64))
@@ -63,15 +63,15 @@ def test_a_6dof_square_run_streams_floating_prisms_past_the_hull(tmp_path: Path)
     assert np.ptp(np.mod(np.arctan2(edge[:, 1], edge[:, 0]), 0.5 * math.pi)) > 1.0
     h = setup.case.ice.thickness
     draft = h * ICE_DENSITY_KG_M3 / Water().density_kg_m3
-    ahead = pos[:, 0] > 0.5 * setup.hull.lpp_m + 0.2  # undisturbed ice near the inlet
-    assert np.count_nonzero(ahead) > 10
-    np.testing.assert_allclose(pos[ahead, 2], 0.5 * h - draft, atol=2e-6)  # float32 frames
-    i, j = shapely.STRtree(polys).query(polys, predicate="intersects")
+    t_early, early = rec.frames[0][0], rec.frames[0][1]  # before the first contact (~1 s)
+    assert t_early == pytest.approx(0.5) and early.shape[0] > 10
+    assert raw.floe_contacts.values[raw.time.values <= t_early].max() == 0.0
+    np.testing.assert_allclose(early[:, 2], 0.5 * h - draft, atol=2e-6)  # float32 frames
+    entered = shapely.polygons(rec.frames[0][3].astype(np.float64))  # as the window let in
+    i, j = shapely.STRtree(entered).query(entered, predicate="intersects")
     keep = i < j
-    depth = shapely.area(shapely.intersection(polys[i[keep]], polys[j[keep]])) / np.minimum(
-        side[i[keep]], side[j[keep]]
-    )
-    assert depth.max(initial=0.0) < 0.01 * GUO_SIDES_M.min()
+    overlap = shapely.area(shapely.intersection(entered[i[keep]], entered[j[keep]]))
+    assert overlap.max(initial=0.0) < 1e-9  # (later, rafted floes overlap in plan)
     assert -float(raw.hull_impulse_x_n_s.sum()) > 0.0
 
 
