@@ -67,18 +67,20 @@ def _run(source, duration_s: float) -> tuple[RigidSimulation, RigidIceWindow, in
 def test_prisms_stream_through_floating_level_with_the_routes_yaw() -> None:
     """Open water, no hull, a lattice of turned squares (spacing 0.15 m above the diagonal):
     every prism floats level at its draft m / (rho_w A) with the water's speed, its heading the
-    route's yaw, and the count stays the lattice's as columns enter and leave."""
+    route's yaw, and whole columns enter and leave (on the circumradius)."""
     spacing = 0.15
     source = _lattice(spacing)
     window = RigidIceWindow(PolygonIceWindow(DOMAIN, source, SQUARE, thickness_m=H))
     model, state = window.fill(_template())
     assert window.prism_sides == model.prism_sides == 4 and state.n_floes == 5 * 8
     sim = RigidSimulation(model, state, flow=SurfaceFlowSampler(UniformFlow(SPEED)), window=window)
-    ds = sim.run(1.0)
-    assert float(ds.floes_left.sum()) >= 5 * 3
-    assert float(ds.floes_entered.sum()) == float(ds.floes_left.sum())
+    ds = sim.run(0.95)
+    # 0.475 m of drift: the columns from x = 0.75, 0.9, 1.05 m enter (x <= 0.6 m); those from
+    # -0.45 and -0.3 m leave (x + R < -0.6 m, R = 0.0707 m the circumradius), not -0.15 m
+    assert float(ds.floes_entered.sum()) == 5 * 3
+    assert float(ds.floes_left.sum()) == 5 * 2
     assert float(ds.floes_dropped.sum()) == 0.0
-    assert abs(float(ds.n_floes[-1]) - 5 * 8) <= 5
+    assert float(ds.n_floes[-1]) == 5 * 8 + 5 * 3 - 5 * 2
     m, st = sim.model, sim.state
     np.testing.assert_allclose(m.radius_m, R_EQ, rtol=1e-14)
     z0 = 0.5 * H - m.floating_draft_m()
@@ -98,7 +100,7 @@ def test_an_entering_square_is_checked_on_its_outline(yaw: float, fits: bool) ->
     their outlines are clear (their circumscribed disks, and their area-equal disks, overlap),
     so both stream in; corner on the corners overlap by 3 cm and the second is dropped."""
     assert 2.0 * R_EQ > SIDE + 0.01  # the area-equal disks would clash
-    sim, window, n0 = _run(_two(yaw, 0.01), 0.5)
+    sim, window, n0 = _run(_two(yaw, 0.01), 0.7)  # it waits until 4 R inside the inlet
     assert n0 == 1
     assert sim.state.n_floes == (2 if fits else 1)
     assert window.dropped == (0 if fits else 1)
