@@ -157,10 +157,12 @@ def test_spellings_of_a_shape_are_one() -> None:
 
 def test_a_disk_case_keeps_the_identity_it_had_before_shapes() -> None:
     """The SHA-256 of a disk case is that of the same case without the ``ice.shape`` key (what
-    floeflow wrote before it had the key), so earlier runs resume and their studies continue."""
+    floeflow wrote before it had the key; nor the later ``flow.near_field``), so earlier runs
+    resume and their studies continue."""
     case = load_case(None, ["run.duration=10"])
     data = case.model_dump(mode="json")
     del data["ice"]["shape"]
+    del data["flow"]["near_field"]
     before = hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()
     assert case_sha256(case) == before
     assert case_sha256(load_case(None, ["run.duration=10", "ice.shape=square"])) != before
