@@ -494,23 +494,31 @@ def _edge_depth(
     o: Vec,
     e1: Vec,
     e2: Vec,
-    phi: float,
+    cphi: float,
+    sphi: float,
     c: Vec,
     q: Quat,
     radius: float,
     thickness: float,
     hull: HullSdf,
 ) -> tuple[float, Vec, Vec]:
-    """Depth [m] of the hull point nearest to the mid-plane circle's point at angle phi inside
-    the floe's exact cylinder (<= 0 if it lies outside), that point [m] and the cylinder's
-    outward gradient there (the normal from the floe into the hull). The point found lies
-    within |d| of the hull surface, d the grid's distance there, and the cylinder distance is
-    1-Lipschitz, so the depth less |d| is a lower bound: never a contact that is not there."""
-    p = _circle_point(o, e1, e2, math.cos(phi), math.sin(phi))
+    """Depth [m] of the hull point nearest to the mid-plane circle's point at angle phi (given
+    as its cosine and sine) inside the floe's exact cylinder (<= 0 if it lies outside), that
+    point [m] and the cylinder's outward gradient there (the normal from the floe into the
+    hull). The point found lies within |d| of the hull surface, d the grid's distance there,
+    and the cylinder distance is 1-Lipschitz, so the depth less |d| is a lower bound: never a
+    contact that is not there."""
+    p = _circle_point(o, e1, e2, cphi, sphi)
     d, gx, gy, gz = _sdf_inline(hull, p[0], p[1], p[2])
     x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
     dc, nx, ny, nz = cylinder_distance(x, c, q, radius, thickness)
     return -dc - abs(_sdf_inline(hull, x[0], x[1], x[2])[0]), x, (nx, ny, nz)
+
+
+_EDGE_COS = np.array([math.cos(m * (2.0 * math.pi / RIM_POINTS)) for m in range(RIM_POINTS)])
+_EDGE_SIN = np.array([math.sin(m * (2.0 * math.pi / RIM_POINTS)) for m in range(RIM_POINTS)])
+"""cos and sin of the mid-plane probes' angles m 2 pi / k in `hull_edge_probe`, as the loop
+evaluates them (`math`; numpy's vector cos may differ in the last bit)."""
 
 
 _GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
@@ -575,7 +583,8 @@ def hull_edge_probe(
         nearest = min(nearest, d)
         if d > reach:
             continue
-        depth = _edge_depth(o, e1, e2, m * step, c, q, radius, thickness, hull)[0]
+        depth = _edge_depth(o, e1, e2, _EDGE_COS[m], _EDGE_SIN[m], c, q, radius, thickness,
+                            hull)[0]  # fmt: skip
         if best < 0 or depth > best_depth:
             best = m
             best_depth = depth
@@ -586,25 +595,29 @@ def hull_edge_probe(
     hi = (best + 1) * step
     a = hi - _GOLDEN * (hi - lo)
     b = lo + _GOLDEN * (hi - lo)
-    fa = _edge_depth(o, e1, e2, a, c, q, radius, thickness, hull)[0]
-    fb = _edge_depth(o, e1, e2, b, c, q, radius, thickness, hull)[0]
+    fa = _edge_depth(o, e1, e2, math.cos(a), math.sin(a), c, q, radius, thickness, hull)[0]
+    fb = _edge_depth(o, e1, e2, math.cos(b), math.sin(b), c, q, radius, thickness, hull)[0]
     for _ in range(EDGE_ITERATIONS):
         if fa > fb:
             hi = b
             b = a
             fb = fa
             a = hi - _GOLDEN * (hi - lo)
-            fa = _edge_depth(o, e1, e2, a, c, q, radius, thickness, hull)[0]
+            fa = _edge_depth(o, e1, e2, math.cos(a), math.sin(a), c, q, radius, thickness, hull)[0]
         else:
             lo = a
             a = b
             fa = fb
             b = lo + _GOLDEN * (hi - lo)
-            fb = _edge_depth(o, e1, e2, b, c, q, radius, thickness, hull)[0]
+            fb = _edge_depth(o, e1, e2, math.cos(b), math.sin(b), c, q, radius, thickness, hull)[0]
     phi = a if fa > fb else b
-    depth, x, n = _edge_depth(o, e1, e2, phi, c, q, radius, thickness, hull)
+    depth, x, n = _edge_depth(
+        o, e1, e2, math.cos(phi), math.sin(phi), c, q, radius, thickness, hull
+    )
     if depth < best_depth:
-        depth, x, n = _edge_depth(o, e1, e2, best * step, c, q, radius, thickness, hull)
+        depth, x, n = _edge_depth(
+            o, e1, e2, math.cos(best * step), math.sin(best * step), c, q, radius, thickness, hull
+        )
     if axis_depth > depth:
         return axis_depth, axis_x, axis_n, 0.0
     return depth, x, n, 0.0
@@ -619,6 +632,23 @@ within FACE_COVER r of a sample (half the rings' radial step across, half the ou
 chord along: sqrt((1/6)^2 + sin(pi/16)^2) = 0.26)."""
 FACE_ITERATIONS = 3
 """Alternating projections (onto the hull, back onto the mid-plane disk) per face sample."""
+
+
+def _face_samples() -> np.ndarray:
+    """(samples, 3) the face search's samples (radius share, cos phi, sin phi), the centre
+    first, then `FACE_RINGS` (phi = 2 pi m / count, as evaluated in the loop it replaces)."""
+    rows = [(0.0, 1.0, 0.0)]
+    for share, count in FACE_RINGS:
+        for m in range(count):
+            phi = 2.0 * math.pi * m / count
+            rows.append((share, math.cos(phi), math.sin(phi)))
+    return np.array(rows)
+
+
+_FACE_SAMPLES = _face_samples()
+_HEX_COS = np.array([math.cos(m * (math.pi / 3.0)) for m in range(6)])
+_HEX_SIN = np.array([math.sin(m * (math.pi / 3.0)) for m in range(6)])
+"""cos and sin of the face probes' angles m pi / 3 in `hull_contact` (as evaluated in the loop)."""
 
 
 @njit(cache=True)
@@ -650,55 +680,51 @@ def hull_face_probe(
     best_x = (0.0, 0.0, 0.0)
     best_n = (0.0, 0.0, 0.0)
     clear = math.inf
-    for ring in range(len(FACE_RINGS) + 1):
-        if ring == 0:
-            share = 0.0
-            count = 1
-        else:
-            share, count = FACE_RINGS[ring - 1]
-        for m in range(count):
-            phi = 2.0 * math.pi * m / count
-            p = (
-                c[0] + share * (math.cos(phi) * e1[0] + math.sin(phi) * e2[0]),
-                c[1] + share * (math.cos(phi) * e1[1] + math.sin(phi) * e2[1]),
-                c[2] + share * (math.cos(phi) * e1[2] + math.sin(phi) * e2[2]),
-            )
-            d, gx, gy, gz = _sdf_inline(hull, p[0], p[1], p[2])
-            clear = min(clear, d - reach)
-            if d > reach:
-                continue
-            x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
-            for _ in range(FACE_ITERATIONS - 1):
-                # back onto the mid-plane disk, then onto the hull again
-                bx, by, _bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
-                rho = math.sqrt(bx * bx + by * by)
-                if rho > radius:
-                    bx *= radius / rho
-                    by *= radius / rho
-                o = rotate(q, (bx, by, 0.0))
-                p = (c[0] + o[0], c[1] + o[1], c[2] + o[2])
-                d, gx, gy, gz = _sdf_inline(hull, p[0], p[1], p[2])
-                x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
-            # the hull point's depth in the floe: radial within h/2 of the rim, where a thin
-            # plate met edgewise (the stem, head on) can only be pushed off sideways; deeper in,
-            # the smaller of the radial and the axial depth (`cylinder_distance`)
-            bx, by, bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
+    for sample in range(_FACE_SAMPLES.shape[0]):  # the trigonometry tabled: bit for bit
+        share = _FACE_SAMPLES[sample, 0]
+        cphi = _FACE_SAMPLES[sample, 1]
+        sphi = _FACE_SAMPLES[sample, 2]
+        p = (
+            c[0] + share * (cphi * e1[0] + sphi * e2[0]),
+            c[1] + share * (cphi * e1[1] + sphi * e2[1]),
+            c[2] + share * (cphi * e1[2] + sphi * e2[2]),
+        )
+        d, gx, gy, gz = _sdf_inline(hull, p[0], p[1], p[2])
+        clear = min(clear, d - reach)
+        if d > reach:
+            continue
+        x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
+        for _ in range(FACE_ITERATIONS - 1):
+            # back onto the mid-plane disk, then onto the hull again
+            bx, by, _bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
             rho = math.sqrt(bx * bx + by * by)
-            radial = radius - rho
-            axial = 0.5 * thickness - abs(bz)
-            if radial <= 0.0 or axial <= 0.0:
-                continue
-            if radial <= 0.5 * thickness and rho > 1e-300:
-                inner = radial
-                nx, ny, nz = rotate(q, (bx / rho, by / rho, 0.0))
-            else:
-                dc, nx, ny, nz = cylinder_distance(x, c, q, radius, thickness)
-                inner = -dc
-            depth = inner - abs(_sdf_inline(hull, x[0], x[1], x[2])[0])
-            if depth > best:
-                best = depth
-                best_x = x
-                best_n = (nx, ny, nz)
+            if rho > radius:
+                bx *= radius / rho
+                by *= radius / rho
+            o = rotate(q, (bx, by, 0.0))
+            p = (c[0] + o[0], c[1] + o[1], c[2] + o[2])
+            d, gx, gy, gz = _sdf_inline(hull, p[0], p[1], p[2])
+            x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
+        # the hull point's depth in the floe: radial within h/2 of the rim, where a thin
+        # plate met edgewise (the stem, head on) can only be pushed off sideways; deeper in,
+        # the smaller of the radial and the axial depth (`cylinder_distance`)
+        bx, by, bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
+        rho = math.sqrt(bx * bx + by * by)
+        radial = radius - rho
+        axial = 0.5 * thickness - abs(bz)
+        if radial <= 0.0 or axial <= 0.0:
+            continue
+        if radial <= 0.5 * thickness and rho > 1e-300:
+            inner = radial
+            nx, ny, nz = rotate(q, (bx / rho, by / rho, 0.0))
+        else:
+            dc, nx, ny, nz = cylinder_distance(x, c, q, radius, thickness)
+            inner = -dc
+        depth = inner - abs(_sdf_inline(hull, x[0], x[1], x[2])[0])
+        if depth > best:
+            best = depth
+            best_x = x
+            best_n = (nx, ny, nz)
     return best, best_x, best_n, (0.0 if best > 0.0 else clear)
 
 
@@ -743,9 +769,8 @@ def hull_contact(
                 bx = 0.0
                 by = 0.0
             else:
-                ang = (m - 1) * (math.pi / 3.0)
-                bx = _FACE_RADIUS * radius * math.cos(ang)
-                by = _FACE_RADIUS * radius * math.sin(ang)
+                bx = _FACE_RADIUS * radius * _HEX_COS[m - 1]
+                by = _FACE_RADIUS * radius * _HEX_SIN[m - 1]
             o = rotate(q, (bx, by, zeta))
             p = (c[0] + o[0], c[1] + o[1], c[2] + o[2])
             d, gx, gy, gz = sdf_sample(hull, p[0], p[1], p[2])
