@@ -45,11 +45,16 @@ from numpy.typing import NDArray
 from floeflow.dem.hull_sdf import HullSdf
 from floeflow.dem.kernels.hull_sdf import sdf_sample
 from floeflow.dem.kernels.quaternion import Quat, Vec, rotate, rotate_inv
+from floeflow.dem.kernels.rigid_contact import FACE_ITERATIONS, HULL_LIPSCHITZ
 
 F64 = NDArray[np.float64]
 
 EDGE_POINTS = 3
 """Probes inside each edge of an outline, besides its two vertices (equally spaced)."""
+
+FACE_SHARES = (1.0 / 3.0, 2.0 / 3.0, 1.0)
+"""The face search's sample outlines on the prism's mid-plane: the outline's probes scaled by
+these shares about the centroid, besides the centroid itself."""
 
 
 class PrismShape(NamedTuple):
@@ -297,6 +302,124 @@ def _mapped_depth(
     return -dc - abs(sdf_sample(hull, x[0], x[1], x[2])[0]), x, (nx, ny, nz)
 
 
+@njit(cache=True, inline="always")
+def _onto_polygon(shape: PrismShape, bx: float, by: float) -> tuple[float, float]:
+    """The point of the polygon nearest to body (bx, by) [m]: itself inside, else the nearest
+    point of its nearest edge."""
+    outside = False
+    for k in range(shape.n):
+        if shape.lines[k, 0] * bx + shape.lines[k, 1] * by - shape.lines[k, 2] > 0.0:
+            outside = True
+            break
+    if not outside:
+        return bx, by
+    d2 = np.inf
+    nx = bx
+    ny = by
+    for k in range(shape.n):
+        j = k + 1 if k + 1 < shape.n else 0
+        ax = shape.vertices[k, 0]
+        ay = shape.vertices[k, 1]
+        ux = shape.vertices[j, 0] - ax
+        uy = shape.vertices[j, 1] - ay
+        t = min(1.0, max(0.0, ((bx - ax) * ux + (by - ay) * uy) / (ux * ux + uy * uy)))
+        px = ax + t * ux
+        py = ay + t * uy
+        r2 = (bx - px) ** 2 + (by - py) ** 2
+        if r2 < d2:
+            d2 = r2
+            nx = px
+            ny = py
+    return nx, ny
+
+
+@njit(cache=True, inline="always")
+def _face_cover(shape: PrismShape) -> float:
+    """Covering radius [m] of the face search's samples: every point of the mid-plane polygon
+    lies within it of a sample (half the shares' step along the ray from the centroid, 1/6 of
+    the circumradius R at most, and half the outer outline's probe spacing along it:
+    sqrt((R / 6)^2 + (L / (2 (EDGE_POINTS + 1)))^2), L the longest edge)."""
+    r2 = 0.0
+    l2 = 0.0
+    for k in range(shape.n):
+        j = k + 1 if k + 1 < shape.n else 0
+        r2 = max(r2, shape.vertices[k, 0] ** 2 + shape.vertices[k, 1] ** 2)
+        l2 = max(
+            l2,
+            (shape.vertices[j, 0] - shape.vertices[k, 0]) ** 2
+            + (shape.vertices[j, 1] - shape.vertices[k, 1]) ** 2,
+        )
+    return math.sqrt(r2 / 36.0 + l2 / (2.0 * (EDGE_POINTS + 1)) ** 2)
+
+
+@njit(cache=True)
+def prism_face_probe(c: Vec, q: Quat, shape: PrismShape, hull: HullSdf) -> tuple[float, Vec, Vec]:
+    """The two-sided test across the prism's faces: (depth [m] (<= 0 if none), hull point [m],
+    the prism's outward normal there), the cylinders' face search
+    (`floeflow.dem.kernels.rigid_contact.hull_face_probe`) over the polygon.
+
+    A convex corner or edge of the hull (the stem crossing a tilted floe) can poke into a face
+    between every outline and face probe while the prism's axis and mid-plane outline map onto
+    other parts of the hull. Any hull point inside the prism lies within h/2 of the mid-plane
+    polygon, so within h/2 + `_face_cover` of one of the samples (the centroid and the outline's
+    probes scaled by `FACE_SHARES`): each sample that reads the hull within h/2 +
+    `HULL_LIPSCHITZ` times that cover is moved by alternating projections onto the hull
+    (p - d(p) grad d(p)) and back onto the mid-plane polygon (`_onto_polygon`), which converge to
+    the hull point nearest the polygon (for a locally convex hull), and that hull point is tested
+    against the prism less the grid distance left there (a lower bound). Within h/2 of the
+    sides the depth and normal are the nearest side's: a thin floe met edgewise by the stem is
+    pushed off sideways, not along its axis (the cylinders' radial rule); deeper in, the prism's
+    exact distance (the smaller of the side and the face depth).
+    """
+    half = 0.5 * shape.thickness
+    reach = half + HULL_LIPSCHITZ * _face_cover(shape)
+    n_probes = shape.n * (EDGE_POINTS + 1)
+    best = 0.0
+    best_x = (0.0, 0.0, 0.0)
+    best_n = (0.0, 0.0, 0.0)
+    for ring in range(len(FACE_SHARES) + 1):
+        share = 0.0 if ring == 0 else FACE_SHARES[ring - 1]
+        count = 1 if ring == 0 else n_probes
+        for m in range(count):
+            bx, by = _outline_point(shape, m)
+            o = rotate(q, (share * bx, share * by, 0.0))
+            p = (c[0] + o[0], c[1] + o[1], c[2] + o[2])
+            d, gx, gy, gz = sdf_sample(hull, p[0], p[1], p[2])
+            if d > reach:
+                continue
+            x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
+            for _ in range(FACE_ITERATIONS - 1):
+                # back onto the mid-plane polygon, then onto the hull again
+                bx, by, _bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
+                bx, by = _onto_polygon(shape, bx, by)
+                o = rotate(q, (bx, by, 0.0))
+                p = (c[0] + o[0], c[1] + o[1], c[2] + o[2])
+                d, gx, gy, gz = sdf_sample(hull, p[0], p[1], p[2])
+                x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
+            bx, by, bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
+            side = -np.inf
+            kb = 0
+            for k in range(shape.n):
+                s = shape.lines[k, 0] * bx + shape.lines[k, 1] * by - shape.lines[k, 2]
+                if s > side:
+                    side = s
+                    kb = k
+            if side >= 0.0 or abs(bz) >= half:
+                continue
+            if -side <= half:
+                inner = -side
+                nx, ny, nz = rotate(q, (shape.lines[kb, 0], shape.lines[kb, 1], 0.0))
+            else:
+                dc, nx, ny, nz = prism_distance(x, c, q, shape)
+                inner = -dc
+            depth = inner - abs(sdf_sample(hull, x[0], x[1], x[2])[0])
+            if depth > best:
+                best = depth
+                best_x = x
+                best_n = (nx, ny, nz)
+    return best, best_x, best_n
+
+
 @njit(cache=True)
 def prism_hull_geometry(
     c: Vec, q: Quat, shape: PrismShape, hull: HullSdf
@@ -348,6 +471,11 @@ def prism_hull_geometry(
             edge = depth
             ex = x
             en = nrm
+    depth, x, nrm = prism_face_probe(c, q, shape, hull)
+    if depth > edge:
+        edge = depth
+        ex = x
+        en = nrm
     # an edge contact, its point and the prism's normal there alone, where it is deeper than
     # every probe (by more than round-off: on a flat hull the mapped depths equal the probes')
     if edge > acc[7] + 1e-9 * shape.thickness:
