@@ -29,8 +29,9 @@ separating-axis contact).
 Prism-hull (`prism_hull_geometry`, the hull a distance grid): one contact from the probes:
 depth = the deepest penetration, point = the depth-weighted mean of the penetrating probes,
 normal = the depth-weighted mean of the hull's distance gradients there (the cylinders' rule),
-and the cylinders' two-sided test for sharp hull edges (hull points mapped from the prism's
-axis and mid-plane outline, tested against its exact distance).
+and the cylinders' two-sided tests for sharp hull edges and corners: hull points mapped from
+the prism's axis and mid-plane outline, and the face search over its mid-plane polygon
+(`prism_face_probe`), tested against its exact distance.
 """
 
 from __future__ import annotations
@@ -366,10 +367,13 @@ def prism_face_probe(c: Vec, q: Quat, shape: PrismShape, hull: HullSdf) -> tuple
     `HULL_LIPSCHITZ` times that cover is moved by alternating projections onto the hull
     (p - d(p) grad d(p)) and back onto the mid-plane polygon (`_onto_polygon`), which converge to
     the hull point nearest the polygon (for a locally convex hull), and that hull point is tested
-    against the prism less the grid distance left there (a lower bound). Within h/2 of the
-    sides the depth and normal are the nearest side's: a thin floe met edgewise by the stem is
-    pushed off sideways, not along its axis (the cylinders' radial rule); deeper in, the prism's
-    exact distance (the smaller of the side and the face depth).
+    against the prism's exact distance (the smaller of the side and the face depth) less the
+    grid distance left there (a lower bound). Not the cylinders' radial rule (the side's depth
+    and normal within h/2 of the sides): on a small square under a flat hull bottom the samples
+    at 2/3 of the way out lie within h/2 of a side (1/3 of the apothem, 8 mm on a 5 cm square
+    against h/2 = 1 cm), and the rule turned a 1 mm face contact into an 8 mm side contact (the
+    default run then stopped at 3.9 s instead of 7.0 s). A vertical stem's point nearest the
+    mid-plane lies on it, so its side depth is below its face depth h/2 while less than h/2.
     """
     half = 0.5 * shape.thickness
     reach = half + HULL_LIPSCHITZ * _face_cover(shape)
@@ -396,22 +400,10 @@ def prism_face_probe(c: Vec, q: Quat, shape: PrismShape, hull: HullSdf) -> tuple
                 p = (c[0] + o[0], c[1] + o[1], c[2] + o[2])
                 d, gx, gy, gz = sdf_sample(hull, p[0], p[1], p[2])
                 x = (p[0] - d * gx, p[1] - d * gy, p[2] - d * gz)
-            bx, by, bz = rotate_inv(q, (x[0] - c[0], x[1] - c[1], x[2] - c[2]))
-            side = -np.inf
-            kb = 0
-            for k in range(shape.n):
-                s = shape.lines[k, 0] * bx + shape.lines[k, 1] * by - shape.lines[k, 2]
-                if s > side:
-                    side = s
-                    kb = k
-            if side >= 0.0 or abs(bz) >= half:
+            dc, nx, ny, nz = prism_distance(x, c, q, shape)
+            if dc >= 0.0:
                 continue
-            if -side <= half:
-                inner = -side
-                nx, ny, nz = rotate(q, (shape.lines[kb, 0], shape.lines[kb, 1], 0.0))
-            else:
-                dc, nx, ny, nz = prism_distance(x, c, q, shape)
-                inner = -dc
+            inner = -dc
             depth = inner - abs(sdf_sample(hull, x[0], x[1], x[2])[0])
             if depth > best:
                 best = depth
@@ -430,9 +422,11 @@ def prism_hull_geometry(
     Probes on the top and bottom outlines and faces read the hull's distance; the two-sided
     test maps the prism's axis points (centre and face centres, twice: the far field is coarse)
     and its mid-plane outline probes onto the hull and tests those hull points against the
-    prism's exact distance, so a sharp hull edge (the stem) between two probes is found. Where a
-    mapped hull point is deeper than every probe the contact is that edge's: depth its depth,
-    point the hull point, normal the prism's outward normal there (the cylinders' rule,
+    prism's exact distance, so a sharp hull edge (the stem) between two probes is found; the
+    face search (`prism_face_probe`) finds a hull corner or edge inside a face between the
+    probes. Where a mapped hull point is deeper than every probe the contact is that edge's:
+    depth its depth, point the hull point, normal the prism's outward normal there (the
+    cylinders' rule,
     `floeflow.dem.kernels.rigid_contact.hull_edge_probe`)."""
     acc = np.zeros(8)
     n_probes = shape.n * (EDGE_POINTS + 1)
