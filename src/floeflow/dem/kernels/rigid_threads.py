@@ -214,6 +214,27 @@ def _centre_inside(b: RigidBodies, p: Vec, c: Vec, q: Quat, j: int) -> bool:
     return cylinder_distance(p, c, q, b.radius[j], b.thickness[j])[0] < 0.0
 
 
+@njit(cache=True, inline="always")
+def _rank_share(hot: I8, t: int, n_threads: int) -> tuple[int, int]:
+    """Thread ``t``'s ranks [lo, hi) among the items flagged in ``hot`` (the costly ones of the
+    last step), an even split by rank."""
+    n_hot = 0
+    for k in range(hot.shape[0]):
+        n_hot += hot[k]
+    return t * n_hot // n_threads, (t + 1) * n_hot // n_threads
+
+
+@njit(cache=True, inline="always")
+def _owned(
+    flagged: int, rank: int, lo: int, hi: int, k: int, block: int, t: int, n_threads: int
+) -> tuple[bool, int]:
+    """Whether thread ``t`` takes item ``k``, and the rank after it: a flagged item by its rank
+    among the flagged ones (`_rank_share`), the others in interleaved blocks of ``block``."""
+    if flagged:
+        return lo <= rank < hi, rank + 1
+    return (k // block) % n_threads == t, rank
+
+
 @njit(cache=True)
 def _pair_phase(
     t: int,
@@ -240,18 +261,10 @@ def _pair_phase(
     slots = w.slots
     prev = w.pair_hot[par ^ 1]
     cur = w.pair_hot[par]
-    n_hot = 0
-    for p in range(m):
-        n_hot += prev[p]
-    lo_rank = t * n_hot // n_threads
-    hi_rank = (t + 1) * n_hot // n_threads
+    lo_rank, hi_rank = _rank_share(prev, t, n_threads)
     rank = 0
     for p in range(m):
-        if prev[p]:
-            mine = lo_rank <= rank < hi_rank
-            rank += 1
-        else:
-            mine = (p // PAIR_BLOCK) % n_threads == t
+        mine, rank = _owned(prev[p], rank, lo_rank, hi_rank, p, PAIR_BLOCK, t, n_threads)
         if mine:
             i = pairs.pair_i[p]
             j = pairs.pair_j[p]
@@ -364,18 +377,10 @@ def _hull_phase(
     hull_ref = w.hull_ref
     prev = w.hull_hot[par ^ 1]
     cur = w.hull_hot[par]
-    n_hot = 0
-    for i in range(n):
-        n_hot += prev[i]
-    lo_rank = t * n_hot // n_threads
-    hi_rank = (t + 1) * n_hot // n_threads
+    lo_rank, hi_rank = _rank_share(prev, t, n_threads)
     rank = 0
     for i in range(n):
-        if prev[i]:
-            mine = lo_rank <= rank < hi_rank
-            rank += 1
-        else:
-            mine = (i // HULL_BLOCK) % n_threads == t
+        mine, rank = _owned(prev[i], rank, lo_rank, hi_rank, i, HULL_BLOCK, t, n_threads)
         if mine:
             c = (pos[i, 0], pos[i, 1], pos[i, 2])
             w.floe_hull_force[i, :] = 0.0
